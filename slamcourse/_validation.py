@@ -1,0 +1,66 @@
+"""Input validation shared by every public function.
+
+Each public function turns its arguments into float64 arrays with :func:`as_array`, which checks
+the trailing shape and that every value is finite, and raises a ``ValueError`` that names the
+argument, what was expected and what came. Inputs are never modified: the functions only read
+the arrays they are given and always return new ones.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def _shape_text(trailing: tuple[int, ...]) -> str:
+    """Render a trailing shape as ``(..., 3, 3)``."""
+    return "(" + ", ".join(["..."] + [str(n) for n in trailing]) + ")"
+
+
+def as_array(value, name: str, trailing: tuple[int, ...] = ()) -> np.ndarray:
+    """Return ``value`` as a float64 array with the given trailing shape, all values finite.
+
+    Parameters
+    ----------
+    value : array_like
+        The argument as the user passed it (scalar, list, array).
+    name : str
+        The argument's name, used in error messages.
+    trailing : tuple of int
+        The required trailing shape, e.g. ``(3,)`` for points or ``(3, 3)`` for matrices;
+        any number of leading (batch) axes may come before it.
+
+    Returns
+    -------
+    numpy.ndarray
+        A float64 array (the input itself when it already is one: it is never written to).
+
+    Raises
+    ------
+    ValueError
+        If the value is not numeric, has the wrong trailing shape, or holds NaN or inf.
+    """
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name}: expected real numbers, got {type(value).__name__} ({exc})") from None
+    k = len(trailing)
+    if arr.ndim < k or arr.shape[arr.ndim - k :] != trailing:
+        raise ValueError(
+            f"{name}: expected shape {_shape_text(trailing)}, got {arr.shape}"
+        )
+    if not np.all(np.isfinite(arr)):
+        bad = ~np.isfinite(arr)
+        first = tuple(int(i) for i in np.argwhere(bad)[0])
+        raise ValueError(
+            f"{name}: expected finite values, got {int(bad.sum())} non-finite "
+            f"(first at index {first}: {arr[first]})"
+        )
+    return arr
+
+
+def check_positive(value: float, name: str) -> float:
+    """Return a tolerance or threshold after checking that it is a finite number > 0."""
+    value = float(value)
+    if not (np.isfinite(value) and value > 0):
+        raise ValueError(f"{name}: expected a finite number > 0, got {value}")
+    return value
