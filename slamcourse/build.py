@@ -1,0 +1,300 @@
+"""``python -m slamcourse build``: the student notebooks from the solutions, all executed.
+
+The solution notebooks ``notebooks/solutions/NN_name.ipynb`` are the source. In their cells the
+answers sit between a ``### BEGIN SOLUTION`` and a ``### END SOLUTION`` line. The student notebook
+``notebooks/NN_name.ipynb`` is the same notebook with each such region replaced by a placeholder
+that keeps it runnable (``name = ...`` for an answer assigned at top level, ``...`` inside a
+function body, a prompt in markdown), and the exercise checks then report "not attempted yet".
+
+``build`` writes the student notebooks, regenerates the course data and executes every notebook of
+both sets top to bottom in a fresh kernel, storing the outputs. A student notebook that someone
+edited after it was generated (its sources no longer hash to what the build recorded in its
+metadata) is left alone unless ``--force``. Every file is written whole, through a temporary file
+and a rename, and nothing outside ``notebooks/`` is touched. ``build --check`` writes nothing and
+exits 1 if anything is out of date.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import re
+import tempfile
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+BEGIN = "### BEGIN SOLUTION"
+END = "### END SOLUTION"
+MARKDOWN_PLACEHOLDER = "*Your answer here.*"
+KERNELSPEC = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+CELL_TIMEOUT = 300  # seconds a single cell may take when the build executes it
+
+_ASSIGNMENT = re.compile(r"^(\s*)([A-Za-z_]\w*(?:\s*,\s*[A-Za-z_]\w*)*)\s*=(?!=)")
+
+
+def course_root() -> Path:
+    """The ``notebooks/`` folder of the checkout this package is installed from."""
+    return Path(__file__).resolve().parent.parent / "notebooks"
+
+
+# --- one source, two versions ---------------------------------------------------------------
+
+
+def _placeholder(region: list[str], markdown: bool) -> list[str]:
+    """What a solution region becomes in the student version."""
+    if markdown:
+        return [MARKDOWN_PLACEHOLDER]
+    indent = min((len(s) - len(s.lstrip()) for s in region if s.strip()), default=0)
+    if indent > 0:
+        return [" " * indent + "...  # your code here"]
+    targets = []
+    for line in region:
+        match = _ASSIGNMENT.match(line)
+        if match and not match.group(1) and match.group(2) not in targets:
+            targets.append(match.group(2))
+    return [f"{t} = ...  # your answer here" for t in targets] or ["...  # your code here"]
+
+
+def strip_solution_text(source: str, markdown: bool = False) -> str:
+    """Replace every BEGIN/END SOLUTION region of one cell's source by its placeholder.
+
+    Raises
+    ------
+    ValueError
+        If the markers are unbalanced.
+    """
+    out, region, inside = [], [], False
+    for line in source.splitlines():
+        marker = line.strip()
+        if marker == BEGIN:
+            if inside:
+                raise ValueError(f"nested {BEGIN!r}")
+            inside, region = True, []
+        elif marker == END:
+            if not inside:
+                raise ValueError(f"{END!r} without {BEGIN!r}")
+            out.extend(_placeholder(region, markdown))
+            inside = False
+        elif inside:
+            region.append(line)
+        else:
+            out.append(line)
+    if inside:
+        raise ValueError(f"{BEGIN!r} without {END!r}")
+    return "\n".join(out)
+
+
+def source_hash(nb) -> str:
+    """SHA-256 of a notebook's cell types and sources: what a student edit changes."""
+    digest = hashlib.sha256()
+    for cell in nb.cells:
+        digest.update(cell.cell_type.encode() + b"\0" + cell.source.encode() + b"\0")
+    return digest.hexdigest()
+
+
+def student_version(solution):
+    """The student notebook of a solution notebook, unexecuted, with its hash recorded."""
+    import nbformat
+
+    nb = nbformat.from_dict(solution)
+    for cell in nb.cells:
+        cell.source = strip_solution_text(cell.source, markdown=cell.cell_type == "markdown")
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+    nb.metadata["slamcourse"] = {"generated_source_sha256": source_hash(nb)}
+    return nb
+
+
+def was_edited(nb) -> bool:
+    """True if a generated student notebook's sources changed since the build wrote it."""
+    recorded = nb.metadata.get("slamcourse", {}).get("generated_source_sha256")
+    return recorded is not None and recorded != source_hash(nb)
+
+
+# --- execution and safe writing -------------------------------------------------------------
+
+
+def write_atomically(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file in the same folder and a rename."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def notebook_problems(nb) -> list[str]:
+    """What makes an executed notebook unfit to ship: errors and stderr output, by cell."""
+    problems = []
+    code_cells = [c for c in nb.cells if c.cell_type == "code"]
+    for number, cell in enumerate(code_cells, 1):
+        for out in cell.get("outputs", []):
+            if out.output_type == "error":
+                problems.append(f"code cell {number}: {out.ename}: {out.evalue}")
+            elif out.output_type == "stream" and out.name == "stderr":
+                problems.append(f"code cell {number} wrote to stderr: {out.text.strip()[:200]}")
+    return problems
+
+
+def execute_notebook(nb, folder: Path):
+    """Run ``nb`` top to bottom in a fresh ``python3`` kernel started in ``folder``."""
+    from nbclient import NotebookClient
+
+    nb.metadata["kernelspec"] = dict(KERNELSPEC)
+    client = NotebookClient(nb, timeout=CELL_TIMEOUT, kernel_name="python3", allow_errors=True,
+                            record_timing=False, resources={"metadata": {"path": str(folder)}})
+    client.execute()
+    for cell in nb.cells:
+        cell.metadata.pop("execution", None)
+    return nb
+
+
+def _execute_and_write(job: tuple[str, str]) -> tuple[str, list[str]]:
+    """Worker: execute the notebook given as JSON text and write it to ``path`` if clean."""
+    import nbformat
+
+    path, text = Path(job[0]), job[1]
+    nb = execute_notebook(nbformat.reads(text, as_version=4), path.parent)
+    problems = notebook_problems(nb)
+    if not problems:
+        write_atomically(path, nbformat.writes(nb) + "\n")
+    return str(path), problems
+
+
+# --- the build ------------------------------------------------------------------------------
+
+
+@dataclass
+class Report:
+    """What a build did or, with ``--check``, what is out of date."""
+
+    written: list[str] = field(default_factory=list)
+    left_alone: list[str] = field(default_factory=list)
+    out_of_date: list[str] = field(default_factory=list)
+    failed: list[str] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not (self.out_of_date or self.failed)
+
+
+def solution_paths(root: Path, only: list[str] | None = None) -> list[Path]:
+    """The solution notebooks, in course order, optionally only those whose name starts so."""
+    paths = sorted((root / "solutions").glob("[0-9][0-9]_*.ipynb"))
+    if only:
+        paths = [p for p in paths if any(p.name.startswith(o) for o in only)]
+    return paths
+
+
+def _data_files() -> dict[str, str]:
+    """The generated course data files: name in ``notebooks/data`` -> text, from their writers."""
+    from .trajectory import write_sample_trajectory
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "sample_trajectory.txt"
+        write_sample_trajectory(path)
+        return {path.name: path.read_text(encoding="utf-8")}
+
+
+def _stale_sources(root: Path, paths: list[Path], report: Report) -> None:
+    """Record student notebooks that are missing or do not match their solution."""
+    import nbformat
+
+    for sol_path in paths:
+        student_path = root / sol_path.name
+        expected = student_version(nbformat.read(sol_path, as_version=4))
+        if not student_path.exists():
+            report.out_of_date.append(f"{student_path}: missing")
+            continue
+        current = nbformat.read(student_path, as_version=4)
+        if source_hash(current) != source_hash(expected):
+            report.out_of_date.append(f"{student_path}: does not match {sol_path}")
+        for nb, path in ((current, student_path), (nbformat.read(sol_path, 4), sol_path)):
+            counts = [c.execution_count for c in nb.cells if c.cell_type == "code"]
+            if counts != list(range(1, len(counts) + 1)):
+                report.out_of_date.append(f"{path}: not executed top to bottom")
+
+
+def check(root: Path | None = None) -> Report:
+    """What ``build`` would change, without writing anything."""
+    root = root or course_root()
+    report = Report()
+    for name, text in _data_files().items():
+        path = root / "data" / name
+        if not path.exists() or path.read_text(encoding="utf-8") != text:
+            report.out_of_date.append(f"{path}: does not match its generator")
+    _stale_sources(root, solution_paths(root), report)
+    return report
+
+
+def build(root: Path | None = None, only: list[str] | None = None, force: bool = False,
+          jobs: int | None = None) -> Report:
+    """Regenerate the data and student notebooks, then execute and store every notebook."""
+    import nbformat
+
+    root = root or course_root()
+    report = Report()
+    (root / "data").mkdir(exist_ok=True)
+    for name, text in _data_files().items():
+        path = root / "data" / name
+        if not path.exists() or path.read_text(encoding="utf-8") != text:
+            write_atomically(path, text)
+            report.written.append(str(path))
+    work = []
+    for sol_path in solution_paths(root, only):
+        solution = nbformat.read(sol_path, as_version=4)
+        work.append((str(sol_path), nbformat.writes(solution)))
+        student_path = root / sol_path.name
+        if student_path.exists() and not force:
+            if was_edited(nbformat.read(student_path, as_version=4)):
+                report.left_alone.append(f"{student_path}: edited after it was generated")
+                continue
+        work.append((str(student_path), nbformat.writes(student_version(solution))))
+    with ProcessPoolExecutor(max_workers=jobs or min(len(work), os.cpu_count() or 1) or 1) as pool:
+        for path, problems in pool.map(_execute_and_write, work):
+            if problems:
+                report.failed.extend(f"{path}: {p}" for p in problems)
+            else:
+                report.written.append(path)
+    return report
+
+
+# --- command line ---------------------------------------------------------------------------
+
+
+def _run(args) -> int:
+    """``python -m slamcourse build``: print what happened; exit 0 if all is well."""
+    import sys
+
+    if args.check:
+        report = check()
+        for line in report.out_of_date:
+            print(f"out of date: {line}")
+        print("notebooks are up to date" if report.ok
+              else "run `python -m slamcourse build` to regenerate them")
+        return 0 if report.ok else 1
+    report = build(only=args.only, force=args.force, jobs=args.jobs)
+    for line in report.written:
+        print(f"wrote {line}")
+    for line in report.left_alone:
+        print(f"left alone {line} (use --force to overwrite it)")
+    for line in report.failed:
+        print(f"FAILED {line}", file=sys.stderr)
+    return 0 if report.ok else 1
+
+
+def add_command(subparsers) -> None:
+    """Register ``build`` with the command line."""
+    p = subparsers.add_parser("build", help="generate the student notebooks, execute them all")
+    p.add_argument("--check", action="store_true",
+                   help="write nothing; exit 1 if a notebook or data file is out of date")
+    p.add_argument("--force", action="store_true",
+                   help="also overwrite student notebooks that were edited after generation")
+    p.add_argument("--only", nargs="+", metavar="NN",
+                   help="only the notebooks whose names start with these prefixes, e.g. 03")
+    p.add_argument("--jobs", type=int, default=None, help="how many notebooks run at once")
+    p.set_defaults(func=_run)

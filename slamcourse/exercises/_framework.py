@@ -1,0 +1,201 @@
+"""How an exercise check works: a registry of checks and the tools they are written with.
+
+A check is a function ``check_fn(answer)`` registered with :func:`exercise`. It returns normally
+when the answer is right, and raises :class:`NotYetRight` (a diagnosis and a hint) or
+:class:`NotAttempted` when it is not. :func:`run_check` turns that into the one line the student
+reads, and makes sure that nothing the student wrote can make the check itself raise.
+
+Tools for writing checks:
+
+- :func:`call` calls the student's function on a *copy* of the test input and turns a placeholder
+  result (``...`` or ``None``) into :class:`NotAttempted` and an exception into a diagnosis;
+- :func:`as_result_array` turns what came back into a float array of the expected shape;
+- :class:`Mistake` and :func:`diagnose` compare a wrong answer with the typical mistakes, so the
+  feedback says *which* mistake was made ("you returned R^T instead of R").
+"""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+KINDS = ("implement", "compute", "derive", "predict")
+
+
+class NotYetRight(Exception):  # noqa: N818 (it is an outcome, not an error)
+    """The answer is wrong: ``diagnosis`` says what is wrong, ``hint`` how to get on."""
+
+    def __init__(self, diagnosis: str, hint: str | None = None):
+        super().__init__(diagnosis)
+        self.diagnosis = diagnosis
+        self.hint = hint
+
+
+class NotAttempted(Exception):  # noqa: N818
+    """The answer is still the placeholder of the student notebook."""
+
+
+@dataclass(frozen=True)
+class Exercise:
+    """One registered exercise: its id ``NN.k``, kind, task, what a pass verifies, and hint."""
+
+    id: str
+    kind: str
+    todo: str
+    verified: str
+    hint: str
+    check: Callable[[object], None]
+
+
+REGISTRY: dict[str, Exercise] = {}
+
+
+def exercise(exercise_id: str, *, kind: str, todo: str, verified: str, hint: str):
+    """Register the decorated function as the check of exercise ``exercise_id``.
+
+    Parameters
+    ----------
+    exercise_id : str
+        ``"NN.k"``: notebook number and exercise number.
+    kind : {"implement", "compute", "derive", "predict"}
+        What the student does.
+    todo : str
+        What to fill in, shown while the answer is still the placeholder.
+    verified : str
+        What a pass has verified, shown with ``correct``.
+    hint : str
+        The hint shown with a wrong answer when the diagnosis brings no hint of its own.
+    """
+    if kind not in KINDS:
+        raise ValueError(f"kind: expected one of {KINDS}, got {kind!r}")
+    if exercise_id in REGISTRY:
+        raise ValueError(f"exercise {exercise_id} is registered twice")
+
+    def register(check_fn):
+        REGISTRY[exercise_id] = Exercise(exercise_id, kind, todo, verified, hint, check_fn)
+        return check_fn
+
+    return register
+
+
+def one_line(text: str) -> str:
+    """Fold a message onto one line (exception messages may span several)."""
+    return " ".join(str(text).split())
+
+
+def fmt(value) -> str:
+    """Short one-line rendering of a number or an array for a diagnosis."""
+    if isinstance(value, np.ndarray) or isinstance(value, (list, tuple)):
+        arr = np.asarray(value, dtype=float) + 0.0
+        return one_line(np.array2string(arr, precision=4, suppress_small=True, separator=", "))
+    if isinstance(value, (float, np.floating)):
+        return f"{float(value) + 0.0:.6g}"
+    return one_line(repr(value))
+
+
+def is_placeholder(value) -> bool:
+    """True for what the student notebook leaves to fill in: ``...`` or ``None``."""
+    return value is Ellipsis or value is None
+
+
+def student_function(answer, name: str):
+    """Return ``answer`` if it is a function; the placeholder gives :class:`NotAttempted`."""
+    if is_placeholder(answer):
+        raise NotAttempted
+    if not callable(answer):
+        raise NotYetRight(f"expected the function {name}, got {type(answer).__name__}",
+                          f"pass the function itself: check(..., {name})")
+    return answer
+
+
+def call(fn, *args):
+    """Call the student's ``fn`` on deep copies of ``args`` and return what it returns.
+
+    A placeholder result raises :class:`NotAttempted`; an exception inside the student's code
+    becomes :class:`NotYetRight` naming its type and message.
+    """
+    try:
+        result = fn(*copy.deepcopy(args))
+    except Exception as exc:  # noqa: BLE001 (any error of the student's code is feedback)
+        shown = ", ".join(fmt(a) for a in args)
+        raise NotYetRight(f"your code raised {type(exc).__name__}: {one_line(exc)} "
+                          f"(for input {shown})") from None
+    if is_placeholder(result):
+        raise NotAttempted
+    return result
+
+
+def as_result_array(value, shape: tuple[int, ...], what: str) -> np.ndarray:
+    """The student's result as a float array of ``shape``, or :class:`NotYetRight` saying why."""
+    try:
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise NotYetRight(f"{what} should be numbers, got {type(value).__name__}",
+                          "return a numpy array") from None
+    if arr.shape != shape:
+        raise NotYetRight(f"{what} should have shape {shape}, got {arr.shape}",
+                          "check the shape of what you return")
+    if not np.all(np.isfinite(arr)):
+        raise NotYetRight(f"{what} contains NaN or inf: {fmt(arr)}",
+                          "look for a division by zero (e.g. by sin θ at θ = 0)")
+    return arr
+
+
+@dataclass(frozen=True)
+class Mistake:
+    """A typical wrong answer: what it would give, what to tell, and a hint."""
+
+    value: object
+    diagnosis: str
+    hint: str
+
+
+def close(a, b, tol: float = 1e-9) -> bool:
+    """True if ``a`` and ``b`` have one shape and agree within ``tol`` (absolute)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return a.shape == b.shape and bool(np.all(np.abs(a - b) <= tol))
+
+
+def diagnose(got, expected, mistakes: Sequence[Mistake], where: str, tol: float = 1e-9):
+    """Return if ``got`` matches ``expected``; else raise the diagnosis of the matching mistake.
+
+    Parameters
+    ----------
+    got, expected : array_like
+        The student's result and the right one.
+    mistakes : sequence of Mistake
+        The typical mistakes for this input, checked in order.
+    where : str
+        The case, for the generic diagnosis ("for v = [0, 0, 1]").
+    tol : float
+        Absolute tolerance of every comparison.
+    """
+    if close(got, expected, tol):
+        return
+    for mistake in mistakes:
+        if close(got, mistake.value, tol):
+            raise NotYetRight(mistake.diagnosis, mistake.hint)
+    raise NotYetRight(f"wrong {where}: expected {fmt(expected)}, got {fmt(got)}")
+
+
+def run_check(exercise_id: str, answer) -> str:
+    """The line of feedback for ``answer`` to exercise ``exercise_id``; never raises."""
+    prefix = f"Exercise {exercise_id}:"
+    ex = REGISTRY.get(exercise_id)
+    if ex is None:
+        known = ", ".join(sorted(REGISTRY)) or "none loaded"
+        return f"{prefix} not yet right - there is no exercise {exercise_id}. Hint: known: {known}"
+    try:
+        ex.check(answer if callable(answer) else copy.deepcopy(answer))
+    except NotAttempted:
+        return f"{prefix} not attempted yet - {ex.todo}"
+    except NotYetRight as wrong:
+        hint = wrong.hint or ex.hint
+        return f"{prefix} not yet right - {one_line(wrong.diagnosis)}. Hint: {one_line(hint)}"
+    except Exception as exc:  # noqa: BLE001 (the check must never raise at the student)
+        return (f"{prefix} not yet right - the check could not use your answer "
+                f"({type(exc).__name__}: {one_line(exc)}). Hint: {ex.hint}")
+    return f"{prefix} correct - {ex.verified}"

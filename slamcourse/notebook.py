@@ -1,0 +1,85 @@
+"""The first cell of every notebook: ``from slamcourse.notebook import setup; rng = setup()``.
+
+It makes every stored output reproducible, so that nbval can compare a fresh run with the
+committed notebook in strict mode: figures inline as PNG of fixed size and resolution, numpy
+printing without ``-0.``, ``np.float64(...)`` reprs or ``6e-17`` noise, sympy output as LaTeX
+(rendered by MathJax) and a seeded random generator.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+#: Digits numpy prints in the notebooks.
+PRINT_PRECISION = 6
+
+
+def _format_float(x: float) -> str:
+    """Print a float rounded to PRINT_PRECISION digits, with -0 shown as 0."""
+    return f"{round(float(x), PRINT_PRECISION) + 0.0:.{PRINT_PRECISION}g}"
+
+
+def setup(seed: int = 0) -> np.random.Generator:
+    """Configure printing and plotting for a course notebook and return a seeded generator.
+
+    Parameters
+    ----------
+    seed : int
+        Seed of the returned generator, so that "random" examples are the same every run.
+
+    Returns
+    -------
+    numpy.random.Generator
+    """
+    np.set_printoptions(precision=PRINT_PRECISION, suppress=True, legacy="1.25",
+                        formatter={"float_kind": _format_float})
+    _setup_matplotlib()
+    _setup_sympy()
+    return np.random.default_rng(seed)
+
+
+def _setup_matplotlib() -> None:
+    """Inline PNG figures of a fixed size, whatever MPLBACKEND says."""
+    import matplotlib
+
+    try:
+        from IPython import get_ipython
+    except ImportError:  # plain Python: keep the backend
+        shell = None
+    else:
+        shell = get_ipython()
+    if shell is not None:
+        shell.run_line_magic("matplotlib", "inline")
+        from matplotlib_inline.backend_inline import set_matplotlib_formats
+
+        set_matplotlib_formats("png")
+    matplotlib.rcParams.update({
+        "figure.figsize": (6.4, 4.8),
+        "figure.dpi": 80,
+        "savefig.dpi": 80,
+        "font.size": 10,
+        "axes.grid": False,
+    })
+
+
+def _setup_sympy() -> None:
+    """sympy results shown as LaTeX (MathJax in JupyterLab) with a stable plain-text form."""
+    import sympy
+
+    sympy.init_printing(use_latex="mathjax", use_unicode=True, wrap_line=False)
+
+
+def data_path(name: str) -> Path:
+    """Path of a course data file, from a notebook in ``notebooks/`` or in ``notebooks/solutions/``.
+
+    Raises
+    ------
+    FileNotFoundError
+        If neither ``data/NAME`` nor ``../data/NAME`` exists from the current folder.
+    """
+    for folder in (Path("data"), Path("..") / "data"):
+        if (folder / name).is_file():
+            return folder / name
+    raise FileNotFoundError(f"course data file {name!r} not found in ./data or ../data")

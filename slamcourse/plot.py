@@ -1,0 +1,441 @@
+"""Plot helpers shared by every notebook: frames, points, vectors, trajectories, 2D poses, gimbal.
+
+Conventions of every figure in the course: a frame's x, y, z axes are drawn red, green, blue
+(:data:`AXIS_COLORS`), axes are labelled, and 3D views have equal aspect (:func:`set_axes_equal`).
+A pose is given either as a 4x4 transform ``T = [[R, t], [0, 1]]`` or as a pair ``(R, t)``; the
+columns of ``R`` are the frame's axes and ``t`` its origin, both in the coordinates of the axes
+being drawn in (``T_world_body`` draws the body frame in a world-frame plot).
+
+Everything here is deterministic, and matplotlib is imported only inside the functions that need
+it, so ``import slamcourse`` and ``import slamcourse.plot`` never load matplotlib. Pass ``ax``
+from :func:`new_3d_axes` / :func:`new_2d_axes` or from ``fig.add_subplot(projection="3d")``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import as_array, check_positive
+
+#: Colours of a frame's x, y and z axes.
+AXIS_COLORS = ("red", "green", "blue")
+
+
+def _pose_parts(pose, name: str) -> tuple[np.ndarray, np.ndarray]:
+    """Split ``pose`` (a ``(..., 4, 4)`` transform or a pair ``(R, t)``) into ``R`` and ``t``."""
+    if isinstance(pose, tuple | list) and len(pose) == 2:
+        R = as_array(pose[0], f"{name} (R)", (3, 3))
+        t = as_array(pose[1], f"{name} (t)", (3,))
+        batch = np.broadcast_shapes(R.shape[:-2], t.shape[:-1])
+        return np.broadcast_to(R, batch + (3, 3)), np.broadcast_to(t, batch + (3,))
+    T = as_array(pose, name, (4, 4))
+    return T[..., :3, :3], T[..., :3, 3]
+
+
+def _triad_segments(R: np.ndarray, t: np.ndarray, length: float) -> np.ndarray:
+    """Axis segments of ``n`` frames, shape ``(3, n, 2, 3)``: ``[k, i]`` runs from ``t_i`` to
+    ``t_i + length * R_i[:, k]`` (axis ``k`` of frame ``i``)."""
+    start = np.broadcast_to(t, (3,) + t.shape)
+    end = t + length * np.moveaxis(R, -1, 0)
+    return np.stack([start, end], axis=-2)
+
+
+def _is_3d(ax) -> bool:
+    """True for a 3D (``mplot3d``) axes."""
+    return getattr(ax, "name", "") == "3d"
+
+
+def new_3d_axes(fig=None, position=111, title=None, labels=("x", "y", "z")):
+    """Add a 3D axes with labelled x, y, z axes to ``fig`` (a new figure if None).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure, optional
+        The figure to draw in; by default a new ``pyplot`` figure with the current rc size.
+    position : int or tuple, optional
+        Subplot position as for ``fig.add_subplot``, e.g. ``121`` for the left of two panels.
+    title : str, optional
+        Axes title.
+    labels : tuple of three str, optional
+        Axis labels, e.g. ``("x [m]", "y [m]", "z [m]")``.
+
+    Returns
+    -------
+    mpl_toolkits.mplot3d.axes3d.Axes3D
+        The new axes (its figure is ``ax.figure``).
+    """
+    if fig is None:
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure()
+    position = position if isinstance(position, tuple) else (position,)
+    ax = fig.add_subplot(*position, projection="3d")
+    ax.set_xlabel(labels[0])
+    ax.set_ylabel(labels[1])
+    ax.set_zlabel(labels[2])
+    if title is not None:
+        ax.set_title(title)
+    return ax
+
+
+def new_2d_axes(fig=None, position=111, title=None, labels=("x", "y")):
+    """Add a 2D axes with labelled x, y axes and equal aspect to ``fig`` (a new figure if None).
+
+    Parameters are those of :func:`new_3d_axes` with two labels.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The new axes, with ``aspect="equal"`` so that angles look right.
+    """
+    if fig is None:
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure()
+    position = position if isinstance(position, tuple) else (position,)
+    ax = fig.add_subplot(*position)
+    ax.set_xlabel(labels[0])
+    ax.set_ylabel(labels[1])
+    ax.set_aspect("equal")
+    if title is not None:
+        ax.set_title(title)
+    return ax
+
+
+def set_axes_equal(ax, margin=0.0):
+    r"""Give a 3D axes equal scale on x, y and z, so that a sphere looks round.
+
+    Every axis gets the same span, the largest of the current three, about its own centre:
+    :math:`[c_i - r, c_i + r]` with :math:`r = (1 + \text{margin}) \max_i (hi_i - lo_i) / 2`,
+    and the box aspect is set to 1:1:1. Call it after drawing everything.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        The axes; its current limits are read.
+    margin : float, optional
+        Extra room as a fraction of the half-span, e.g. ``0.1`` for 10 %.
+
+    Returns
+    -------
+    Axes3D
+        ``ax``.
+    """
+    limits = np.array([ax.get_xlim3d(), ax.get_ylim3d(), ax.get_zlim3d()])
+    centre = limits.mean(axis=1)
+    radius = (1.0 + margin) * 0.5 * np.max(limits[:, 1] - limits[:, 0])
+    ax.set_xlim3d(centre[0] - radius, centre[0] + radius)
+    ax.set_ylim3d(centre[1] - radius, centre[1] + radius)
+    ax.set_zlim3d(centre[2] - radius, centre[2] + radius)
+    ax.set_box_aspect((1.0, 1.0, 1.0))
+    return ax
+
+
+def plot_frame(ax, T, label=None, length=1.0, **line_kwargs):
+    """Draw a frame: its x, y, z axes as red, green, blue lines from its origin, and its label.
+
+    Parameters
+    ----------
+    ax : Axes3D
+        The axes to draw in.
+    T : array_like, shape (4, 4), or tuple (R, t)
+        The frame's pose in the plot's coordinates: axis ``k`` runs from ``t`` to
+        ``t + length * R[:, k]``.
+    label : str, optional
+        Text written at the frame's origin, e.g. ``"{W}"``.
+    length : float, optional
+        Length of each axis line.
+    **line_kwargs
+        Passed to ``ax.plot`` (e.g. ``linewidth``, ``alpha``, ``linestyle``); not ``color``.
+
+    Returns
+    -------
+    list of Line3D
+        The x, y and z axis lines, in that order.
+    """
+    R, t = _pose_parts(T, "T")
+    if R.ndim != 2:
+        raise ValueError(f"T: expected a single pose, got a batch of shape {R.shape[:-2]}")
+    length = check_positive(length, "length")
+    line_kwargs.setdefault("linewidth", 2.0)
+    segments = _triad_segments(R[None], t[None], length)[:, 0]
+    pairs = zip(segments, AXIS_COLORS, strict=True)
+    lines = [ax.plot(*seg.T, color=c, **line_kwargs)[0] for seg, c in pairs]
+    if label is not None:
+        ax.text(*t, label, ha="right", va="top")
+    return lines
+
+
+def plot_point(ax, p, label=None, color="black", **marker_kwargs):
+    """Draw one point (or several) as a dot, with an optional label beside it.
+
+    Parameters
+    ----------
+    ax : Axes3D or Axes
+        The axes; 3D axes take points of 3 coordinates, 2D axes points of 2.
+    p : array_like, shape (3,) or (n, 3) in 3D; (2,) or (n, 2) in 2D
+        The point's coordinates in the plot's frame.
+    label : str, optional
+        Text written beside the (first) point.
+    color : color, optional
+        Colour of the dot.
+    **marker_kwargs
+        Passed to ``ax.plot`` (e.g. ``marker``, ``markersize``).
+
+    Returns
+    -------
+    Line2D or Line3D
+        The marker-only line holding the point(s).
+    """
+    dim = 3 if _is_3d(ax) else 2
+    points = as_array(p, "p", (dim,)).reshape(-1, dim)
+    marker_kwargs.setdefault("marker", "o")
+    (line,) = ax.plot(*points.T, linestyle="none", color=color, **marker_kwargs)
+    if label is not None:
+        ax.text(*points[0], f"  {label}", color=color)
+    return line
+
+
+def plot_vector(ax, v, origin=None, label=None, color="black", **arrow_kwargs):
+    """Draw a vector as an arrow from ``origin`` (default: the plot's origin) to ``origin + v``.
+
+    Parameters
+    ----------
+    ax : Axes3D or Axes
+        The axes; 3D axes take 3-vectors, 2D axes 2-vectors.
+    v : array_like, shape (3,) or (2,)
+        The vector.
+    origin : array_like, optional
+        Where the arrow starts; zeros by default.
+    label : str, optional
+        Text written at the arrow's tip.
+    color : color, optional
+        Colour of the arrow.
+    **arrow_kwargs
+        Passed to ``ax.quiver``.
+
+    Returns
+    -------
+    matplotlib.quiver.Quiver or mpl_toolkits.mplot3d.art3d.Line3DCollection
+        The arrow artist.
+    """
+    dim = 3 if _is_3d(ax) else 2
+    v = as_array(v, "v", (dim,))
+    origin = np.zeros(dim) if origin is None else as_array(origin, "origin", (dim,))
+    if dim == 3:
+        arrow_kwargs.setdefault("arrow_length_ratio", 0.1)
+    else:
+        arrow_kwargs.update(angles="xy", scale_units="xy", scale=1)
+    arrow = ax.quiver(*origin, *v, color=color, **arrow_kwargs)
+    if label is not None:
+        ax.text(*(origin + v), f" {label}", color=color)
+    return arrow
+
+
+def plot_path(ax, points, **line_kwargs):
+    """Draw a polyline through ``points`` (a path on the unit sphere, a trajectory's positions).
+
+    Parameters
+    ----------
+    ax : Axes3D or Axes
+        The axes; 3D axes take ``(n, 3)`` points, 2D axes ``(n, 2)``.
+    points : array_like, shape (n, 3) or (n, 2)
+        The vertices, in order.
+    **line_kwargs
+        Passed to ``ax.plot`` (e.g. ``color``, ``label``, ``linewidth``).
+
+    Returns
+    -------
+    Line2D or Line3D
+        The one line.
+    """
+    dim = 3 if _is_3d(ax) else 2
+    points = as_array(points, "points", (dim,)).reshape(-1, dim)
+    return ax.plot(*points.T, **line_kwargs)[0]
+
+
+def plot_trajectory(ax, poses, every=None, triad_length=None, color="black", **line_kwargs):
+    """Draw a trajectory: its path as one line, and a small x/y/z triad at every k-th pose.
+
+    This is the book's ``plotTrajectory``. The triads are three ``Line3DCollection`` artists
+    (one per axis colour, one segment per drawn pose), so 10,000 poses draw in well under a
+    second. Call :func:`set_axes_equal` afterwards.
+
+    Parameters
+    ----------
+    ax : Axes3D
+        The axes to draw in.
+    poses : array_like, shape (N, 4, 4), or tuple (R (N, 3, 3), t (N, 3))
+        The poses ``T_world_body``, in order.
+    every : int, optional
+        Draw a triad at poses ``0, every, 2 every, ...``; by default ``ceil(N / 50)``, about 50
+        triads whatever the length.
+    triad_length : float, optional
+        Length of each triad axis; by default 5 % of the path's largest extent (1 if the path
+        is a single point).
+    color : color, optional
+        Colour of the path.
+    **line_kwargs
+        Passed to ``ax.plot`` for the path (e.g. ``label``, ``linewidth``).
+
+    Returns
+    -------
+    path : Line3D
+        The path through the N positions.
+    triads : list of Line3DCollection
+        The x (red), y (green) and z (blue) axes of the drawn poses.
+    """
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection
+
+    R, t = _pose_parts(poses, "poses")
+    if R.ndim != 3 or len(R) == 0:
+        raise ValueError(f"poses: expected shape (N, 4, 4) with N >= 1, got {R.shape[:-2]} poses")
+    every = int(np.ceil(len(R) / 50)) if every is None else int(check_positive(every, "every"))
+    if triad_length is None:
+        extent = np.ptp(t, axis=0).max()
+        triad_length = 0.05 * extent if extent > 0 else 1.0
+    triad_length = check_positive(triad_length, "triad_length")
+    path = plot_path(ax, t, color=color, **line_kwargs)
+    segments = _triad_segments(R[::every], t[::every], triad_length)
+    triads = [Line3DCollection(seg, colors=c) for seg, c in zip(segments, AXIS_COLORS, strict=True)]
+    for triad in triads:
+        ax.add_collection3d(triad)
+    return path, triads
+
+
+def plot_pose_2d(ax, x, y, theta, label=None, length=1.0, **line_kwargs):
+    r"""Draw a 2D robot pose: a dot at ``(x, y)`` and its body x (red) and y (green) axes.
+
+    The body axes are the columns of the 2D rotation
+    :math:`R(\theta) = \begin{bmatrix} \cos\theta & -\sin\theta \\ \sin\theta & \cos\theta
+    \end{bmatrix}`, so the red line points where the robot heads.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        A 2D axes.
+    x, y : float
+        The position.
+    theta : float
+        The heading in radians, counter-clockwise from the plot's x axis.
+    label : str, optional
+        Text written at the position.
+    length : float, optional
+        Length of each axis line.
+    **line_kwargs
+        Passed to ``ax.plot`` for the two axis lines.
+
+    Returns
+    -------
+    list of Line2D
+        The body x axis, the body y axis and the position dot.
+    """
+    origin = as_array([x, y], "x, y", (2,))
+    theta = float(as_array(theta, "theta"))
+    c, s = np.cos(theta), np.sin(theta)
+    R = np.array([[c, -s], [s, c]])
+    length = check_positive(length, "length")
+    line_kwargs.setdefault("linewidth", 2.0)
+    lines = [
+        ax.plot(
+            *np.stack([origin, origin + length * R[:, k]]).T, color=AXIS_COLORS[k], **line_kwargs
+        )[0]
+        for k in range(2)
+    ]
+    lines.append(plot_point(ax, origin, label=label))
+    return lines
+
+
+def plot_unit_sphere(ax, n_lines=12, color="0.8", **wire_kwargs):
+    r"""Draw the unit sphere as a light wireframe, the stage for paths of a unit vector.
+
+    Meridians and parallels of :math:`(\cos\phi \sin\vartheta, \sin\phi \sin\vartheta,
+    \cos\vartheta)`; draw the paths on it with :func:`plot_path`.
+
+    Parameters
+    ----------
+    ax : Axes3D
+        The axes to draw in.
+    n_lines : int, optional
+        Number of meridians, and of latitude bands between the poles.
+    color : color, optional
+        Colour of the wireframe.
+    **wire_kwargs
+        Passed to ``ax.plot_wireframe`` (e.g. ``linewidth``, ``alpha``).
+
+    Returns
+    -------
+    Line3DCollection
+        The wireframe.
+    """
+    n_lines = int(check_positive(n_lines, "n_lines"))
+    azimuth, polar = np.meshgrid(
+        np.linspace(0.0, 2.0 * np.pi, 4 * n_lines + 1), np.linspace(0.0, np.pi, 4 * n_lines + 1)
+    )
+    x, y, z = np.cos(azimuth) * np.sin(polar), np.sin(azimuth) * np.sin(polar), np.cos(polar)
+    wire_kwargs.setdefault("linewidth", 0.5)
+    return ax.plot_wireframe(x, y, z, rstride=4, cstride=4, color=color, **wire_kwargs)
+
+
+def _elementary(axis: int, angle: float) -> np.ndarray:
+    """The rotation by ``angle`` about coordinate axis ``axis`` (0, 1, 2 for x, y, z)."""
+    c, s = np.cos(angle), np.sin(angle)
+    i, j = (axis + 1) % 3, (axis + 2) % 3  # cyclic, so that Ry has +sin at (0, 2)
+    R = np.eye(3)
+    R[i, i], R[i, j], R[j, i], R[j, j] = c, -s, s, c
+    return R
+
+
+#: The gimbal's rings, outermost first: (name, rotation axis, the ring's plane in its own frame).
+_GIMBAL_RINGS = (("yaw", 2, (1, 2)), ("pitch", 1, (0, 1)), ("roll", 0, (0, 2)))
+
+
+def plot_gimbal(ax, yaw, pitch, roll, radii=(1.0, 0.82, 0.64), body_length=0.45):
+    r"""Draw a Z-Y-X gimbal at ``(yaw, pitch, roll)``: three nested rings and the body's axes.
+
+    Each ring turns about one axis of the frame it hangs in: the yaw ring (outermost) about the
+    world z axis, the pitch ring about the y axis of :math:`R_z(\text{yaw})`, the roll ring
+    about the x axis of :math:`R_z(\text{yaw}) R_y(\text{pitch})`; the body carries
+    :math:`R = R_z(\text{yaw}) R_y(\text{pitch}) R_x(\text{roll})`. Each ring is drawn in the
+    colour of its rotation axis (yaw blue, pitch green, roll red), with that axis as a dashed
+    line, and lies in the plane of its own axis and the next ring's axis, so at pitch = 0 the
+    three rings are mutually perpendicular. At pitch = ±90° the roll axis falls onto the yaw
+    axis and the yaw and pitch rings become coplanar: gimbal lock. Limits are fixed and equal.
+
+    Parameters
+    ----------
+    ax : Axes3D
+        The axes to draw in (clear it first when redrawing from a slider).
+    yaw, pitch, roll : float
+        The intrinsic Z-Y-X Euler angles in radians.
+    radii : tuple of three float, optional
+        Radii of the yaw, pitch and roll rings, outermost first.
+    body_length : float, optional
+        Length of the body's x, y, z axes.
+
+    Returns
+    -------
+    dict
+        ``"yaw"``, ``"pitch"``, ``"roll"``: each ring's Line3D; ``"body"``: the body's x, y, z
+        axis lines (as :func:`plot_frame`).
+    """
+    s = np.linspace(0.0, 2.0 * np.pi, 121)
+    frame = np.eye(3)
+    artists = {}
+    angles = as_array([yaw, pitch, roll], "yaw, pitch, roll", (3,))
+    radii = as_array(radii, "radii", (3,))
+    for (name, axis, plane), angle, radius in zip(_GIMBAL_RINGS, angles, radii, strict=True):
+        frame = frame @ _elementary(axis, angle)
+        circle = np.zeros((len(s), 3))
+        circle[:, plane[0]], circle[:, plane[1]] = radius * np.cos(s), radius * np.sin(s)
+        color = AXIS_COLORS[axis]
+        artists[name] = plot_path(ax, circle @ frame.T, color=color, linewidth=3.0, alpha=0.7)
+        shaft = 1.1 * radius * np.outer([-1.0, 1.0], frame[:, axis])
+        plot_path(ax, shaft, color=color, linestyle="--", linewidth=1.0)
+    artists["body"] = plot_frame(ax, (frame, np.zeros(3)), length=body_length)
+    limit = 1.1 * max(radii)
+    ax.set_xlim3d(-limit, limit)
+    ax.set_ylim3d(-limit, limit)
+    ax.set_zlim3d(-limit, limit)
+    ax.set_box_aspect((1.0, 1.0, 1.0))
+    return artists

@@ -1,0 +1,61 @@
+"""The build: solution -> student stripping, edit protection, and that the course is up to date."""
+
+import subprocess
+import sys
+
+import nbformat
+import pytest
+
+from slamcourse import build
+
+
+def test_top_level_answer_becomes_placeholder():
+    src = "x = 1\n### BEGIN SOLUTION\nR = rotx(0.3)\nR = R.T\nt, s = 1, 2\n### END SOLUTION\ncheck('01.1', R)"
+    assert build.strip_solution_text(src) == (
+        "x = 1\nR = ...  # your answer here\nt, s = ...  # your answer here\ncheck('01.1', R)")
+
+
+def test_function_body_becomes_ellipsis():
+    src = "def f(v):\n    ### BEGIN SOLUTION\n    return 2 * v\n    ### END SOLUTION\n"
+    assert build.strip_solution_text(src) == "def f(v):\n    ...  # your code here"
+
+
+def test_markdown_region_becomes_prompt():
+    src = "Why?\n\n### BEGIN SOLUTION\nBecause.\n### END SOLUTION"
+    assert build.strip_solution_text(src, markdown=True) == "Why?\n\n*Your answer here.*"
+
+
+@pytest.mark.parametrize("src", ["### BEGIN SOLUTION\nx = 1", "x = 1\n### END SOLUTION",
+                                 "### BEGIN SOLUTION\n### BEGIN SOLUTION\n### END SOLUTION"])
+def test_unbalanced_markers_are_refused(src):
+    with pytest.raises(ValueError, match="SOLUTION"):
+        build.strip_solution_text(src)
+
+
+def _solution_nb():
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_markdown_cell("# T"),
+                nbformat.v4.new_code_cell("### BEGIN SOLUTION\na = 1\n### END SOLUTION")]
+    return nb
+
+
+def test_student_version_records_hash_and_detects_edits():
+    student = build.student_version(_solution_nb())
+    assert student.cells[1].source == "a = ...  # your answer here"
+    assert not build.was_edited(student)
+    student.cells[1].source = "a = 42"
+    assert build.was_edited(student)
+
+
+def test_write_atomically_leaves_no_temporary(tmp_path):
+    target = tmp_path / "x.ipynb"
+    build.write_atomically(target, "hello")
+    assert target.read_text() == "hello"
+    assert [p.name for p in tmp_path.iterdir()] == ["x.ipynb"]
+
+
+def test_committed_notebooks_are_up_to_date():
+    """A student notebook that drifts from its solution (or stale data) fails here."""
+    run = subprocess.run([sys.executable, "-m", "slamcourse", "build", "--check"],
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout + run.stderr

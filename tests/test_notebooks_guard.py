@@ -1,0 +1,49 @@
+"""Every committed notebook is in a clean, executed state (no kernel needed).
+
+nbval proves that the stored outputs are what a fresh run prints; this guard proves that they
+were produced by one top-to-bottom run, hold no error and no stderr (warnings are fixed, not
+hidden), name the ``python3`` kernel, carry no absolute path of the machine that built them and
+stay small.
+"""
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+
+NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
+PATHS = sorted(p for p in NOTEBOOKS.rglob("*.ipynb") if ".ipynb_checkpoints" not in p.parts)
+ABSOLUTE_PATH = re.compile(r"(/home/|/root/|/tmp/|/work/|/Users/|[A-Za-z]:\\\\)")
+MAX_BYTES = 2_000_000
+
+
+def _ids(paths):
+    return [str(p.relative_to(NOTEBOOKS)) for p in paths]
+
+
+def test_there_are_notebooks():
+    assert (NOTEBOOKS / "00_start_here.ipynb") in PATHS
+
+
+@pytest.mark.parametrize("path", PATHS, ids=_ids(PATHS))
+def test_notebook_is_clean(path):
+    text = path.read_text(encoding="utf-8")
+    assert len(text.encode()) < MAX_BYTES, f"{path.name} is {len(text.encode())} bytes"
+    nb = json.loads(text)
+    assert nb["metadata"]["kernelspec"]["name"] == "python3"
+    code = [c for c in nb["cells"] if c["cell_type"] == "code"]
+    assert [c["execution_count"] for c in code] == list(range(1, len(code) + 1))
+    for number, cell in enumerate(code, 1):
+        for out in cell["outputs"]:
+            assert out["output_type"] != "error", f"code cell {number} stores an error"
+            assert out.get("name") != "stderr", f"code cell {number} writes to stderr"
+    match = ABSOLUTE_PATH.search(text)
+    assert match is None, f"absolute path in {path.name}: ...{text[match.start():match.start() + 60]}"
+
+
+@pytest.mark.parametrize("path", PATHS, ids=_ids(PATHS))
+def test_first_cell_is_setup(path):
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    first = next(c for c in nb["cells"] if c["cell_type"] == "code")
+    assert "".join(first["source"]) == "from slamcourse.notebook import setup; rng = setup()"

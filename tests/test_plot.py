@@ -1,0 +1,258 @@
+"""Tests of slamcourse.plot: each helper draws what its docstring says (inspected artists)."""
+
+import io
+import subprocess
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.colors import to_rgb  # noqa: E402
+from scipy.spatial.transform import Rotation  # noqa: E402
+
+from slamcourse import plot  # noqa: E402
+
+RGB = [(1.0, 0.0, 0.0), to_rgb("green"), (0.0, 0.0, 1.0)]
+
+
+@pytest.fixture
+def ax3d():
+    ax = plot.new_3d_axes()
+    yield ax
+    plt.close(ax.figure)
+
+
+@pytest.fixture
+def ax2d():
+    ax = plot.new_2d_axes()
+    yield ax
+    plt.close(ax.figure)
+
+
+def segments3d(collection):
+    """The 3D segments of a Line3DCollection (matplotlib keeps them in ``_segments3d``)."""
+    return np.asarray(collection._segments3d)
+
+
+def line_points(line):
+    """The vertices of a Line3D as an (n, 3) array."""
+    return np.column_stack(line.get_data_3d())
+
+
+def helix_poses(n):
+    """n poses on a helix, each turned by its yaw about z (numpy only, no slamcourse core)."""
+    s = np.linspace(0.0, 20.0, n)
+    poses = np.tile(np.eye(4), (n, 1, 1))
+    poses[:, :3, :3] = Rotation.from_euler("z", s[:, None]).as_matrix()
+    poses[:, :3, 3] = np.column_stack([np.cos(s), np.sin(s), s / 10])
+    return poses
+
+
+def test_import_slamcourse_does_not_load_matplotlib():
+    code = "import sys, slamcourse, slamcourse.plot; print('matplotlib' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
+
+
+def test_new_3d_axes_is_labelled_3d(ax3d):
+    assert ax3d.name == "3d"
+    assert (ax3d.get_xlabel(), ax3d.get_ylabel(), ax3d.get_zlabel()) == ("x", "y", "z")
+    fig = plt.figure()
+    ax = plot.new_3d_axes(fig, 122, title="world", labels=("x [m]", "y [m]", "z [m]"))
+    assert ax.figure is fig and ax.get_title() == "world" and ax.get_zlabel() == "z [m]"
+    assert ax.get_subplotspec().colspan.start == 1
+    plt.close(fig)
+
+
+def test_new_2d_axes_is_labelled_and_equal(ax2d):
+    assert (ax2d.get_xlabel(), ax2d.get_ylabel()) == ("x", "y")
+    assert ax2d.get_aspect() == 1.0
+
+
+def test_set_axes_equal_gives_equal_spans_about_each_centre(ax3d):
+    ax3d.set_xlim3d(0, 1)
+    ax3d.set_ylim3d(-4, 2)
+    ax3d.set_zlim3d(10, 10.5)
+    assert plot.set_axes_equal(ax3d) is ax3d
+    limits = np.array([ax3d.get_xlim3d(), ax3d.get_ylim3d(), ax3d.get_zlim3d()])
+    np.testing.assert_allclose(limits[:, 1] - limits[:, 0], 6.0)
+    np.testing.assert_allclose(limits.mean(axis=1), [0.5, -1.0, 10.25])
+    box = ax3d.get_box_aspect()
+    np.testing.assert_allclose(box, box[0])
+    plot.set_axes_equal(ax3d, margin=0.5)
+    np.testing.assert_allclose(np.diff(ax3d.get_ylim3d()), 9.0)
+
+
+def test_plot_frame_draws_red_green_blue_columns_of_r_at_t(ax3d):
+    R = Rotation.from_rotvec([0.3, -0.5, 1.1]).as_matrix()
+    t = np.array([1.0, 2.0, -0.5])
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, t
+    lines = plot.plot_frame(ax3d, T, label="{B}", length=0.5)
+    assert [to_rgb(line.get_color()) for line in lines] == RGB
+    for k, line in enumerate(lines):
+        np.testing.assert_allclose(line_points(line), [t, t + 0.5 * R[:, k]], atol=1e-15)
+    (text,) = ax3d.texts
+    assert text.get_text() == "{B}"
+    np.testing.assert_allclose(text.get_position_3d(), t)
+    same = plot.plot_frame(ax3d, (R, t), length=0.5, alpha=0.3)
+    for a, b in zip(lines, same, strict=True):
+        np.testing.assert_array_equal(line_points(a), line_points(b))
+        assert b.get_alpha() == 0.3
+
+
+def test_plot_frame_refuses_bad_poses(ax3d):
+    with pytest.raises(ValueError, match=r"T: expected shape \(\.\.\., 4, 4\), got \(3, 4\)"):
+        plot.plot_frame(ax3d, np.zeros((3, 4)))
+    with pytest.raises(ValueError, match="T: expected a single pose"):
+        plot.plot_frame(ax3d, np.tile(np.eye(4), (2, 1, 1)))
+    with pytest.raises(ValueError, match="length: expected a finite number > 0"):
+        plot.plot_frame(ax3d, np.eye(4), length=0)
+
+
+def test_plot_point_in_3d_and_2d(ax3d, ax2d):
+    line = plot.plot_point(ax3d, [1.0, 2.0, 3.0], label="p", color="purple")
+    np.testing.assert_array_equal(line_points(line), [[1.0, 2.0, 3.0]])
+    assert line.get_linestyle() == "None" and line.get_marker() == "o"
+    assert ax3d.texts[0].get_text().strip() == "p"
+    line = plot.plot_point(ax2d, [[0.0, 1.0], [2.0, 3.0]])
+    np.testing.assert_array_equal(np.column_stack(line.get_data()), [[0.0, 1.0], [2.0, 3.0]])
+    with pytest.raises(ValueError, match="p: expected shape"):
+        plot.plot_point(ax3d, [1.0, 2.0])
+
+
+def test_plot_vector_runs_from_origin_to_tip(ax3d, ax2d):
+    arrow = plot.plot_vector(ax3d, [1.0, 0.0, 2.0], origin=[0.0, 1.0, 0.0], label="v")
+    shaft = segments3d(arrow)[0]  # matplotlib stores it tip first
+    np.testing.assert_allclose(shaft, [[1.0, 1.0, 2.0], [0.0, 1.0, 0.0]], atol=1e-15)
+    np.testing.assert_allclose(ax3d.texts[0].get_position_3d(), [1.0, 1.0, 2.0])
+    quiver = plot.plot_vector(ax2d, [2.0, -1.0], color="red")
+    assert (quiver.U[0], quiver.V[0], *quiver.X, *quiver.Y) == (2.0, -1.0, 0.0, 0.0)
+    assert quiver.scale == 1 and quiver.scale_units == "xy"
+
+
+def test_plot_path_is_one_line_through_the_points(ax3d):
+    points = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 1.0]])
+    line = plot.plot_path(ax3d, points, color="orange")
+    np.testing.assert_array_equal(line_points(line), points)
+    assert list(ax3d.lines) == [line]
+
+
+def test_plot_trajectory_draws_path_and_one_collection_per_axis(ax3d):
+    poses = helix_poses(101)
+    before = poses.copy()
+    path, triads = plot.plot_trajectory(ax3d, poses, every=10, triad_length=0.2, label="gt")
+    np.testing.assert_array_equal(poses, before)
+    assert list(ax3d.lines) == [path] and path.get_label() == "gt"
+    np.testing.assert_array_equal(line_points(path), poses[:, :3, 3])
+    assert list(ax3d.collections) == triads
+    drawn = poses[::10]
+    for k, triad in enumerate(triads):
+        assert to_rgb(triad.get_colors()[0]) == RGB[k] and len(triad.get_colors()) == 1
+        expected = np.stack([drawn[:, :3, 3], drawn[:, :3, 3] + 0.2 * drawn[:, :3, k]], axis=1)
+        np.testing.assert_allclose(segments3d(triad), expected, atol=1e-15)
+    assert [len(triad._segments3d) for triad in triads] == [11, 11, 11]
+
+
+def test_plot_trajectory_defaults_and_rt_input(ax3d):
+    poses = helix_poses(1000)
+    _, triads = plot.plot_trajectory(ax3d, (poses[:, :3, :3], poses[:, :3, 3]))
+    assert [len(triad._segments3d) for triad in triads] == [50, 50, 50]
+    extent = np.ptp(poses[:, :3, 3], axis=0).max()
+    lengths = np.linalg.norm(np.diff(segments3d(triads[0]), axis=1), axis=-1)
+    np.testing.assert_allclose(lengths, 0.05 * extent)
+    _, single = plot.plot_trajectory(ax3d, poses[:1])
+    np.testing.assert_allclose(np.linalg.norm(np.diff(segments3d(single[2]), axis=1)), 1.0)
+
+
+def test_plot_trajectory_refuses_bad_input(ax3d):
+    with pytest.raises(ValueError, match=r"poses: expected shape \(N, 4, 4\) with N >= 1"):
+        plot.plot_trajectory(ax3d, np.eye(4))
+    with pytest.raises(ValueError, match="every: expected a finite number > 0"):
+        plot.plot_trajectory(ax3d, helix_poses(5), every=0)
+
+
+def test_plot_trajectory_of_10000_poses_draws_in_under_2_seconds():
+    poses = helix_poses(10_000)
+    start = time.perf_counter()
+    ax = plot.new_3d_axes()
+    _, triads = plot.plot_trajectory(ax, poses, every=1)
+    plot.set_axes_equal(ax)
+    ax.figure.canvas.draw()
+    elapsed = time.perf_counter() - start
+    plt.close(ax.figure)
+    assert [len(triad.get_segments()) for triad in triads] == [10_000] * 3
+    assert elapsed < 2.0
+
+
+def test_plot_pose_2d_draws_heading_red_and_left_green(ax2d):
+    x_axis, y_axis, dot = plot.plot_pose_2d(ax2d, 1.0, 2.0, np.pi / 6, label="robot", length=2)
+    c, s = np.cos(np.pi / 6), np.sin(np.pi / 6)
+    np.testing.assert_allclose(np.column_stack(x_axis.get_data()), [[1, 2], [1 + 2 * c, 2 + 2 * s]])
+    np.testing.assert_allclose(np.column_stack(y_axis.get_data()), [[1, 2], [1 - 2 * s, 2 + 2 * c]])
+    assert [to_rgb(x_axis.get_color()), to_rgb(y_axis.get_color())] == RGB[:2]
+    np.testing.assert_array_equal(np.column_stack(dot.get_data()), [[1.0, 2.0]])
+    assert ax2d.texts[0].get_text().strip() == "robot"
+
+
+def test_plot_unit_sphere_lies_on_the_sphere(ax3d):
+    wire = plot.plot_unit_sphere(ax3d, n_lines=8)
+    points = np.concatenate(list(wire._segments3d))
+    np.testing.assert_allclose(np.linalg.norm(points, axis=-1), 1.0, atol=1e-15)
+    assert len(wire._segments3d) == 2 * (8 + 1)
+
+
+def ring_points(artists, name):
+    return line_points(artists[name])
+
+
+@pytest.mark.parametrize("angles", [(0.0, 0.0, 0.0), (0.6, -0.5, 2.4), (-2.0, np.pi / 2, 0.7)])
+def test_plot_gimbal_rings_and_body_follow_z_y_x(ax3d, angles):
+    artists = plot.plot_gimbal(ax3d, *angles)
+    frames = [Rotation.from_euler(seq, angles[: len(seq)]).as_matrix() for seq in ("Z", "ZY", "ZYX")]
+    # ring: (name, radius, rotation axis, frame, normal axis of the ring's plane)
+    for name, radius, axis, frame, normal in [
+        ("yaw", 1.0, 2, frames[0], 0),
+        ("pitch", 0.82, 1, frames[1], 2),
+        ("roll", 0.64, 0, frames[2], 1),
+    ]:
+        points = ring_points(artists, name)
+        np.testing.assert_allclose(np.linalg.norm(points, axis=1), radius, atol=1e-15)
+        np.testing.assert_allclose(points @ frame[:, normal], 0.0, atol=1e-15)
+        assert to_rgb(artists[name].get_color()) == RGB[axis]
+    for k, line in enumerate(artists["body"]):
+        np.testing.assert_allclose(line_points(line)[1], 0.45 * frames[2][:, k], atol=1e-15)
+        assert to_rgb(line.get_color()) == RGB[k]
+    limits = np.array([ax3d.get_xlim3d(), ax3d.get_ylim3d(), ax3d.get_zlim3d()])
+    np.testing.assert_allclose(limits, [[-1.1, 1.1]] * 3)
+
+
+def test_plot_gimbal_at_lock_makes_yaw_and_pitch_rings_coplanar(ax3d):
+    artists = plot.plot_gimbal(ax3d, 0.4, np.pi / 2, -0.3)
+    yaw_normal = Rotation.from_euler("Z", 0.4).as_matrix()[:, 0]
+    np.testing.assert_allclose(ring_points(artists, "pitch") @ yaw_normal, 0.0, atol=1e-15)
+
+
+def render(draw):
+    """Draw into a fresh figure and return its PNG bytes."""
+    fig = plt.figure()
+    draw(plot.new_3d_axes(fig, 121), plot.new_2d_axes(fig, 122))
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png")
+    plt.close(fig)
+    return buffer.getvalue()
+
+
+def test_figures_are_deterministic():
+    def draw(ax, ax2):
+        plot.plot_unit_sphere(ax)
+        plot.plot_gimbal(ax, 0.3, 0.2, 0.1)
+        plot.plot_trajectory(ax, helix_poses(50))
+        plot.plot_pose_2d(ax2, 0.0, 0.0, 1.0, label="r")
+
+    assert render(draw) == render(draw)
