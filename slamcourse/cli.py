@@ -3,7 +3,9 @@
 Each subcommand lives in the module of its concept, which provides ``add_command(subparsers)``
 registering its parser and a ``func(args) -> exit code``:
 
-- ``build`` (:mod:`slamcourse.build`): the student notebooks from the solutions, all executed.
+- ``build`` (:mod:`slamcourse.build`): the student notebooks from the solutions, all executed;
+- ``start`` (:mod:`slamcourse.start`): copy the student notebooks into a work folder;
+- ``site`` (:mod:`slamcourse.site`): the course as static HTML pages.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ import importlib
 from . import __version__
 
 #: Modules that provide a subcommand, in the order ``--help`` lists them.
-COMMAND_MODULES = ("build",)
+COMMAND_MODULES = ("build", "start", "site")
 
 
 def make_parser() -> argparse.ArgumentParser:

@@ -257,9 +257,11 @@ def plot_path(ax, points, **line_kwargs):
 def plot_trajectory(ax, poses, every=None, triad_length=None, color="black", **line_kwargs):
     """Draw a trajectory: its path as one line, and a small x/y/z triad at every k-th pose.
 
-    This is the book's ``plotTrajectory``. The triads are three ``Line3DCollection`` artists
-    (one per axis colour, one segment per drawn pose), so 10,000 poses draw in well under a
-    second. Call :func:`set_axes_equal` afterwards.
+    This is the book's ``plotTrajectory``. The triads are three ``Line3DCollection`` artists,
+    one per axis colour, each holding a single polyline: the axis segments of all drawn poses
+    separated by NaN breaks. matplotlib's cost is per path (per segment of a collection), so one
+    path per colour draws 10,000 triads in a fraction of a second. Call :func:`set_axes_equal`
+    afterwards.
 
     Parameters
     ----------
@@ -283,13 +285,15 @@ def plot_trajectory(ax, poses, every=None, triad_length=None, color="black", **l
     path : Line3D
         The path through the N positions.
     triads : list of Line3DCollection
-        The x (red), y (green) and z (blue) axes of the drawn poses.
+        The x (red), y (green) and z (blue) axes of the drawn poses; segment ``i`` of
+        collection ``k`` is rows ``3 i, 3 i + 1`` of its one polyline (row ``3 i + 2`` is NaN).
     """
     from mpl_toolkits.mplot3d.art3d import Line3DCollection
 
     R, t = _pose_parts(poses, "poses")
     if R.ndim != 3 or len(R) == 0:
-        raise ValueError(f"poses: expected shape (N, 4, 4) with N >= 1, got {R.shape[:-2]} poses")
+        got = R.shape[:-2] + (4, 4)
+        raise ValueError(f"poses: expected shape (N, 4, 4) with N >= 1, got {got}")
     every = int(np.ceil(len(R) / 50)) if every is None else int(check_positive(every, "every"))
     if triad_length is None:
         extent = np.ptp(t, axis=0).max()
@@ -297,7 +301,10 @@ def plot_trajectory(ax, poses, every=None, triad_length=None, color="black", **l
     triad_length = check_positive(triad_length, "triad_length")
     path = plot_path(ax, t, color=color, **line_kwargs)
     segments = _triad_segments(R[::every], t[::every], triad_length)
-    triads = [Line3DCollection(seg, colors=c) for seg, c in zip(segments, AXIS_COLORS, strict=True)]
+    breaks = np.full(segments.shape[:2] + (1, 3), np.nan)
+    polylines = np.concatenate([segments, breaks], axis=2).reshape(3, -1, 3)
+    pairs = zip(polylines, AXIS_COLORS, strict=True)
+    triads = [Line3DCollection([line], colors=c) for line, c in pairs]
     for triad in triads:
         ax.add_collection3d(triad)
     return path, triads

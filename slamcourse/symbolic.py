@@ -102,7 +102,7 @@ def _angle(value, name: str) -> sp.Expr:
         angle = sp.sympify(value)
     except sp.SympifyError as exc:
         raise ValueError(f"{name}: expected a scalar angle, got {value!r} ({exc})") from None
-    if not isinstance(angle, sp.Expr):
+    if not isinstance(angle, sp.Expr) or angle.is_Matrix:
         raise ValueError(f"{name}: expected a scalar angle, got {type(angle).__name__}")
     return angle
 

@@ -58,7 +58,7 @@ def test_student_exception_is_reported_not_raised():
 
 def test_wrong_shape_and_nan_are_diagnosed():
     assert "should have shape (3,), got (2,)" in run(lambda v: v[:2])
-    assert "NaN or inf" in run(lambda v: v / 0.0)
+    assert "NaN or inf" in run(lambda v: np.full(3, np.nan))
 
 
 def test_student_input_is_a_copy():

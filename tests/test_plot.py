@@ -39,6 +39,14 @@ def segments3d(collection):
     return np.asarray(collection._segments3d)
 
 
+def triad_segments(triad):
+    """The (n, 2, 3) segments of a plot_trajectory triad: one polyline with NaN breaks."""
+    (polyline,) = triad._segments3d
+    pieces = np.asarray(polyline).reshape(-1, 3, 3)
+    assert np.isnan(pieces[:, 2]).all() and not np.isnan(pieces[:, :2]).any()
+    return pieces[:, :2]
+
+
 def line_points(line):
     """The vertices of a Line3D as an (n, 3) array."""
     return np.column_stack(line.get_data_3d())
@@ -155,23 +163,24 @@ def test_plot_trajectory_draws_path_and_one_collection_per_axis(ax3d):
     for k, triad in enumerate(triads):
         assert to_rgb(triad.get_colors()[0]) == RGB[k] and len(triad.get_colors()) == 1
         expected = np.stack([drawn[:, :3, 3], drawn[:, :3, 3] + 0.2 * drawn[:, :3, k]], axis=1)
-        np.testing.assert_allclose(segments3d(triad), expected, atol=1e-15)
-    assert [len(triad._segments3d) for triad in triads] == [11, 11, 11]
+        np.testing.assert_allclose(triad_segments(triad), expected, atol=1e-15)
+    assert [len(triad_segments(triad)) for triad in triads] == [11, 11, 11]
 
 
 def test_plot_trajectory_defaults_and_rt_input(ax3d):
     poses = helix_poses(1000)
     _, triads = plot.plot_trajectory(ax3d, (poses[:, :3, :3], poses[:, :3, 3]))
-    assert [len(triad._segments3d) for triad in triads] == [50, 50, 50]
+    assert [len(triad_segments(triad)) for triad in triads] == [50, 50, 50]
     extent = np.ptp(poses[:, :3, 3], axis=0).max()
-    lengths = np.linalg.norm(np.diff(segments3d(triads[0]), axis=1), axis=-1)
+    lengths = np.linalg.norm(np.diff(triad_segments(triads[0]), axis=1), axis=-1)
     np.testing.assert_allclose(lengths, 0.05 * extent)
     _, single = plot.plot_trajectory(ax3d, poses[:1])
-    np.testing.assert_allclose(np.linalg.norm(np.diff(segments3d(single[2]), axis=1)), 1.0)
+    np.testing.assert_allclose(np.linalg.norm(np.diff(triad_segments(single[2]), axis=1)), 1.0)
 
 
 def test_plot_trajectory_refuses_bad_input(ax3d):
-    with pytest.raises(ValueError, match=r"poses: expected shape \(N, 4, 4\) with N >= 1"):
+    match = r"poses: expected shape \(N, 4, 4\) with N >= 1, got \(4, 4\)"
+    with pytest.raises(ValueError, match=match):
         plot.plot_trajectory(ax3d, np.eye(4))
     with pytest.raises(ValueError, match="every: expected a finite number > 0"):
         plot.plot_trajectory(ax3d, helix_poses(5), every=0)
@@ -186,8 +195,11 @@ def test_plot_trajectory_of_10000_poses_draws_in_under_2_seconds():
     ax.figure.canvas.draw()
     elapsed = time.perf_counter() - start
     plt.close(ax.figure)
-    assert [len(triad.get_segments()) for triad in triads] == [10_000] * 3
+    assert [len(triad_segments(triad)) for triad in triads] == [10_000] * 3
     assert elapsed < 2.0
+    tips = np.concatenate([triad_segments(triad)[:, 1] for triad in triads])
+    limits = np.array([ax.get_xlim3d(), ax.get_ylim3d(), ax.get_zlim3d()])
+    assert (limits[:, 0] <= tips.min(axis=0)).all() and (tips.max(axis=0) <= limits[:, 1]).all()
 
 
 def test_plot_pose_2d_draws_heading_red_and_left_green(ax2d):
@@ -214,7 +226,9 @@ def ring_points(artists, name):
 @pytest.mark.parametrize("angles", [(0.0, 0.0, 0.0), (0.6, -0.5, 2.4), (-2.0, np.pi / 2, 0.7)])
 def test_plot_gimbal_rings_and_body_follow_z_y_x(ax3d, angles):
     artists = plot.plot_gimbal(ax3d, *angles)
-    frames = [Rotation.from_euler(seq, angles[: len(seq)]).as_matrix() for seq in ("Z", "ZY", "ZYX")]
+    frames = [
+        Rotation.from_euler(seq, angles[: len(seq)]).as_matrix() for seq in ("Z", "ZY", "ZYX")
+    ]
     # ring: (name, radius, rotation axis, frame, normal axis of the ring's plane)
     for name, radius, axis, frame, normal in [
         ("yaw", 1.0, 2, frames[0], 0),
@@ -240,7 +254,7 @@ def test_plot_gimbal_at_lock_makes_yaw_and_pitch_rings_coplanar(ax3d):
 
 def render(draw):
     """Draw into a fresh figure and return its PNG bytes."""
-    fig = plt.figure()
+    fig = plt.figure(figsize=(6, 3), dpi=50)
     draw(plot.new_3d_axes(fig, 121), plot.new_2d_axes(fig, 122))
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png")

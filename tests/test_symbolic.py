@@ -274,12 +274,16 @@ def rng():
     return np.random.default_rng(20240602)
 
 
-def reference(expr, symbols, values) -> np.ndarray:
-    """``expr`` evaluated with mpmath at 30 digits from the exact float64 ``values``."""
+def reference(expr, symbols):
+    """``expr`` as a function evaluated with mpmath at 30 digits from exact float64 values."""
     f = sp.lambdify(symbols, expr, modules="mpmath")
-    with mpmath.workdps(30):
-        result = f(*(mpmath.mpf(float(x)) for x in values))
-        return np.array(mpmath.matrix(result).tolist(), dtype=np.float64)
+
+    def evaluate(values) -> np.ndarray:
+        with mpmath.workdps(30):
+            result = f(*(mpmath.mpf(float(x)) for x in values))
+            return np.array(mpmath.matrix(result).tolist(), dtype=np.float64)
+
+    return evaluate
 
 
 def random_unit(rng, n) -> np.ndarray:
@@ -293,9 +297,10 @@ def random_angle(rng) -> float:
 
 def test_hat_and_vee_match_the_core(rng):
     a = sym.vector("a")
+    hat_ref = reference(sym.hat(a), a)
     for _ in range(N_SAMPLES):
         v = rng.normal(size=3)
-        ref = reference(sym.hat(a), a, v)
+        ref = hat_ref(v)
         np.testing.assert_array_equal(sc.hat(v), ref)
         np.testing.assert_array_equal(sc.vee(ref), v)
 
@@ -304,18 +309,18 @@ def test_hat_and_vee_match_the_core(rng):
     ("symbolic", "numeric"), [(sym.rotx, sc.rotx), (sym.roty, sc.roty), (sym.rotz, sc.rotz)]
 )
 def test_elementary_rotations_match_the_core(rng, symbolic, numeric):
+    ref = reference(symbolic(theta), [theta])
     for _ in range(N_SAMPLES):
         angle = random_angle(rng)
-        ref = reference(symbolic(theta), [theta], [angle])
-        np.testing.assert_allclose(numeric(angle), ref, rtol=0, atol=MATRIX_ATOL)
+        np.testing.assert_allclose(numeric(angle), ref([angle]), rtol=0, atol=MATRIX_ATOL)
 
 
 def test_rodrigues_matches_the_core(rng):
     n = sym.vector("n")
-    expr = sym.rodrigues(n, theta)
+    rodrigues_ref = reference(sym.rodrigues(n, theta), [*n, theta])
     for _ in range(N_SAMPLES):
         axis, angle = random_unit(rng, 3), random_angle(rng)
-        ref = reference(expr, [*n, theta], [*axis, angle])
+        ref = rodrigues_ref([*axis, angle])
         np.testing.assert_allclose(
             sc.axis_angle_to_matrix(axis, angle), ref, rtol=0, atol=MATRIX_ATOL
         )
@@ -326,60 +331,63 @@ def test_rodrigues_matches_the_core(rng):
 
 def test_euler_zyx_matches_the_core(rng):
     angles = sp.symbols("yaw pitch roll", real=True)
-    expr = sym.euler_zyx_matrix(*angles)
+    euler_ref = reference(sym.euler_zyx_matrix(*angles), angles)
     for _ in range(N_SAMPLES):
         values = [random_angle(rng), float(rng.uniform(-np.pi / 2, np.pi / 2)), random_angle(rng)]
-        ref = reference(expr, angles, values)
         np.testing.assert_allclose(
-            sc.euler_zyx_to_matrix(*values), ref, rtol=0, atol=MATRIX_ATOL
+            sc.euler_zyx_to_matrix(*values), euler_ref(values), rtol=0, atol=MATRIX_ATOL
         )
 
 
 def test_quaternion_algebra_matches_the_core(rng):
     qa, qb = sym.quaternion("a"), sym.quaternion("b")
-    products = [
-        sym.quat_multiply(qa, qb),
-        sym.quat_left_matrix(qa) * qb,
-        sym.quat_right_matrix(qb) * qa,
+    product_refs = [
+        reference(product, [*qa, *qb])
+        for product in [
+            sym.quat_multiply(qa, qb),
+            sym.quat_left_matrix(qa) * qb,
+            sym.quat_right_matrix(qb) * qa,
+        ]
     ]
+    conjugate_ref = reference(sym.quat_conjugate(qa), qa)
+    inverse_ref = reference(sym.quat_inverse(qa), qa)
     for _ in range(N_SAMPLES):
         a, b = rng.normal(size=4), rng.normal(size=4)
         # Each component sums four products: float64 error <= 4 eps sum_ij |a_i b_j|.
         atol = 4 * EPS * np.abs(a).sum() * np.abs(b).sum()
-        for expr in products:
-            ref = reference(expr, [*qa, *qb], [*a, *b])[:, 0]
-            np.testing.assert_allclose(sc.quat_multiply(a, b), ref, rtol=0, atol=atol)
-        np.testing.assert_array_equal(
-            sc.quat_conjugate(a), reference(sym.quat_conjugate(qa), qa, a)[:, 0]
-        )
-        np.testing.assert_allclose(
-            sc.quat_inverse(a), reference(sym.quat_inverse(qa), qa, a)[:, 0], rtol=8 * EPS
-        )
+        for product_ref in product_refs:
+            np.testing.assert_allclose(
+                sc.quat_multiply(a, b), product_ref([*a, *b])[:, 0], rtol=0, atol=atol
+            )
+        np.testing.assert_array_equal(sc.quat_conjugate(a), conjugate_ref(a)[:, 0])
+        np.testing.assert_allclose(sc.quat_inverse(a), inverse_ref(a)[:, 0], rtol=8 * EPS)
 
 
 def test_quat_to_matrix_matches_the_core(rng):
     q = sym.quaternion("q")
-    expr = sym.quat_to_matrix(q)
+    matrix_ref = reference(sym.quat_to_matrix(q), q)
     for _ in range(N_SAMPLES):
         unit = random_unit(rng, 4)
-        ref = reference(expr, q, unit)
-        np.testing.assert_allclose(sc.quat_to_matrix(unit), ref, rtol=0, atol=MATRIX_ATOL)
+        np.testing.assert_allclose(
+            sc.quat_to_matrix(unit), matrix_ref(unit), rtol=0, atol=MATRIX_ATOL
+        )
 
 
 def test_transforms_match_the_core(rng):
     R, t = sym.matrix("r"), sym.vector("t")
     T = sym.make_transform(R, t)
     symbols = [*R, *t]
+    make_ref, inverse_ref = reference(T, symbols), reference(sym.transform_inverse(T), symbols)
     for _ in range(N_SAMPLES):
         rotation = sc.quat_to_matrix(random_unit(rng, 4))
         translation = rng.normal(size=3)
         values = [*rotation.ravel(), *translation]
         numeric = sc.make_transform(rotation, translation)
-        np.testing.assert_array_equal(numeric, reference(T, symbols, values))
+        np.testing.assert_array_equal(numeric, make_ref(values))
         # -R^T t sums three products: error <= 3 eps sum |R_ji t_j| <= 3 eps sum |t|.
         np.testing.assert_allclose(
             sc.transform_inverse(numeric),
-            reference(sym.transform_inverse(T), symbols, values),
+            inverse_ref(values),
             rtol=0,
             atol=3 * EPS * np.abs(translation).sum(),
         )

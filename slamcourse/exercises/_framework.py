@@ -88,11 +88,16 @@ def one_line(text: str) -> str:
 
 def fmt(value) -> str:
     """Short one-line rendering of a number or an array for a diagnosis."""
-    if isinstance(value, np.ndarray) or isinstance(value, (list, tuple)):
-        arr = np.asarray(value, dtype=float) + 0.0
-        return one_line(np.array2string(arr, precision=4, suppress_small=True, separator=", "))
+    if isinstance(value, (np.ndarray, list, tuple)):
+        try:
+            arr = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            return one_line(repr(value))
+        if arr.ndim == 0:
+            return fmt(float(arr))
+        return "[" + ", ".join(fmt(row) for row in arr) + "]"
     if isinstance(value, (float, np.floating)):
-        return f"{float(value) + 0.0:.6g}"
+        return f"{round(float(value), 12) + 0.0:.4g}"
     return one_line(repr(value))
 
 

@@ -1,0 +1,407 @@
+"""Time slamcourse's conversions against ``scipy.spatial.transform.Rotation``.
+
+Run from the repository root::
+
+    python benchmarks/bench_rotations.py              # N = 1, 1e3, 1e6 (about two minutes)
+    python benchmarks/bench_rotations.py --quick      # N = 1 and 1e3 only, a smoke run
+    python benchmarks/bench_rotations.py --markdown   # the tables as Markdown, for the README
+
+Method. Both libraries get the same arrays and return the same result (checked before timing).
+scipy runs on its default, validated path, e.g. ``Rotation.from_matrix(R).as_rotvec()``, with
+quaternions passed ``scalar_first=True`` (slamcourse's ``[w, x, y, z]``); rows marked
+"prebuilt" give scipy ready-made ``Rotation`` objects instead. For each conversion and N the two
+are timed interleaved (slamcourse and scipy alternate, and swap which goes first, every repeat),
+each repeat calling the function often enough to last ``--min-time`` seconds; the table gives
+the median time per call over ``--repeats`` (>= 5) repeats, their ratio, and the time of copying
+the input arrays (``ndarray.copy``), the memory-bandwidth floor no conversion can beat. N = 1 is
+a single item (a (3, 3) matrix, a 4-vector), not a batch of one. One BLAS/OpenMP thread.
+
+Peak memory at N = 1e6 is measured with ``tracemalloc`` (which sees numpy's buffers) and reported
+as ``(input + peak allocated during the call) / (input + output)``; for slamcourse only, since
+scipy's Cython kernels allocate outside numpy, invisible to tracemalloc.
+"""
+
+# ruff: noqa: E402 (the thread count must be fixed before numpy is imported)
+import os
+
+if __name__ == "__main__":
+    for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ[_var] = "1"
+
+import argparse
+import gc
+import platform
+import statistics
+import sys
+import time
+import tracemalloc
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import scipy
+from scipy.spatial.transform import Rotation, Slerp
+
+import slamcourse as sc
+
+SIZES = (1, 1_000, 1_000_000)
+QUICK_SIZES = (1, 1_000)
+
+
+def _quat(r: Rotation) -> np.ndarray:
+    """A scipy rotation as a ``[w, x, y, z]`` array."""
+    return r.as_quat(scalar_first=True)
+
+
+def _rq(q) -> Rotation:
+    """A scipy rotation from a ``[w, x, y, z]`` array (normalised: scipy's validated path)."""
+    return Rotation.from_quat(q, scalar_first=True)
+
+
+def _scipy_slerp(q0, q1, t):
+    """Pairwise slerp in scipy: ``r0 exp(t log(r0^-1 r1))``, the formula of ``Slerp``."""
+    r0 = _rq(q0)
+    step = (r0.inv() * _rq(q1)).as_rotvec() * np.asarray(t)[..., None]
+    return _quat(r0 * Rotation.from_rotvec(step))
+
+
+def _scipy_slerp_keyframes(q0, q1, t):
+    """scipy's ``Slerp`` between two key rotations, evaluated at the times ``t``."""
+    return _quat(Slerp([0.0, 1.0], _rq(np.stack([q0, q1])))(t))
+
+
+def _close(a, b) -> bool:
+    """Equal to 1e-9 (both libraries' results, one array or a tuple of arrays)."""
+    a = np.stack(a, axis=-1) if isinstance(a, tuple) else a
+    return bool(np.allclose(a, b, rtol=0.0, atol=1e-9))
+
+
+def _close_up_to_sign(a, b) -> bool:
+    """Quaternions equal to 1e-9 up to each one's sign (``q`` and ``-q`` are one rotation)."""
+    a, b = np.asarray(a), np.asarray(b)
+    return _close(a, b * np.where(np.sum(a * b, axis=-1, keepdims=True) < 0, -1.0, 1.0))
+
+
+@dataclass(frozen=True)
+class Case:
+    """One conversion: its inputs (names in the data dict), both implementations, its goal."""
+
+    name: str
+    args: tuple[str, ...]
+    ours: Callable
+    theirs: Callable
+    #: Required speed-up over scipy at N = 1e6 (4 for composition, Euler and matrix inputs).
+    goal: float = 1.0
+    #: scipy's inputs when they differ from slamcourse's (prebuilt Rotation objects).
+    their_args: tuple[str, ...] | None = None
+    same: Callable = _close
+
+
+CASES = (
+    Case(
+        "matrix -> rotvec",
+        ("R",),
+        sc.matrix_to_rotvec,
+        lambda R: Rotation.from_matrix(R).as_rotvec(),
+        goal=4,
+    ),
+    Case(
+        "rotvec -> matrix",
+        ("v",),
+        sc.rotvec_to_matrix,
+        lambda v: Rotation.from_rotvec(v).as_matrix(),
+    ),
+    Case(
+        "matrix -> quat",
+        ("R",),
+        sc.matrix_to_quat,
+        lambda R: _quat(Rotation.from_matrix(R)),
+        goal=4,
+        same=_close_up_to_sign,
+    ),
+    Case("quat -> matrix", ("q",), sc.quat_to_matrix, lambda q: _rq(q).as_matrix()),
+    Case("quat -> rotvec", ("q",), sc.quat_to_rotvec, lambda q: _rq(q).as_rotvec()),
+    Case(
+        "rotvec -> quat",
+        ("v",),
+        sc.rotvec_to_quat,
+        lambda v: _quat(Rotation.from_rotvec(v)),
+        same=_close_up_to_sign,
+    ),
+    Case(
+        "euler -> matrix",
+        ("yaw", "pitch", "roll"),
+        sc.euler_zyx_to_matrix,
+        lambda e: Rotation.from_euler("ZYX", e).as_matrix(),
+        goal=4,
+        their_args=("euler",),
+    ),
+    Case(
+        "matrix -> euler",
+        ("R",),
+        sc.matrix_to_euler_zyx,
+        lambda R: Rotation.from_matrix(R).as_euler("ZYX"),
+        goal=4,
+    ),
+    Case(
+        "euler -> quat",
+        ("yaw", "pitch", "roll"),
+        sc.euler_zyx_to_quat,
+        lambda e: _quat(Rotation.from_euler("ZYX", e)),
+        goal=4,
+        their_args=("euler",),
+        same=_close_up_to_sign,
+    ),
+    Case("quat -> euler", ("q",), sc.quat_to_euler_zyx, lambda q: _rq(q).as_euler("ZYX"), goal=4),
+    Case(
+        "quat multiply (prebuilt)",
+        ("q", "qb"),
+        sc.quat_multiply,
+        lambda ra, rb: _quat(ra * rb),
+        goal=4,
+        their_args=("rot", "rot_b"),
+        same=_close_up_to_sign,
+    ),
+    Case(
+        "quat multiply",
+        ("q", "qb"),
+        sc.quat_multiply,
+        lambda qa, qb: _quat(_rq(qa) * _rq(qb)),
+        goal=4,
+        same=_close_up_to_sign,
+    ),
+    Case(
+        "quat rotate / apply (prebuilt)",
+        ("q", "p"),
+        sc.quat_rotate,
+        lambda r, p: r.apply(p),
+        their_args=("rot", "p"),
+    ),
+    Case("quat rotate / apply", ("q", "p"), sc.quat_rotate, lambda q, p: _rq(q).apply(p)),
+    Case("slerp, N pairs", ("q", "qb", "t"), sc.quat_slerp, _scipy_slerp, same=_close_up_to_sign),
+    Case(
+        "slerp, 1 pair at N times",
+        ("q0", "q1", "t"),
+        sc.quat_slerp,
+        _scipy_slerp_keyframes,
+        same=_close_up_to_sign,
+    ),
+)
+
+
+def make_data(n: int, seed: int = 2) -> dict:
+    """Deterministic random inputs for N = ``n`` (single items, no batch axis, for ``n == 1``)."""
+    rng = np.random.default_rng(seed)
+    rot, rot_b = (Rotation.random(n, rng=rng) for _ in range(2))
+    euler = rot.as_euler("ZYX")
+    data = {
+        "R": rot.as_matrix(),
+        "q": _quat(rot),
+        "qb": _quat(rot_b),
+        "v": rot.as_rotvec(),
+        "euler": euler,
+        "p": rng.normal(size=(n, 3)),
+        "t": rng.uniform(size=n),
+    }
+    if n == 1:
+        data = {key: value[0] for key, value in data.items()}
+        rot, rot_b = rot[0], rot_b[0]
+    data.update(
+        rot=rot, rot_b=rot_b, q0=data["q"].reshape(-1, 4)[0], q1=data["qb"].reshape(-1, 4)[-1]
+    )
+    data.update(yaw=data["euler"][..., 0], pitch=data["euler"][..., 1], roll=data["euler"][..., 2])
+    return data
+
+
+def _copy_inputs(*arrays):
+    """The bandwidth floor: one copy of every input array."""
+    return [np.array(a, copy=True) for a in arrays]
+
+
+def _loops_for(fn, args, min_time: float) -> int:
+    """How many calls of ``fn(*args)`` last at least ``min_time`` seconds (one call warms up)."""
+    start = time.perf_counter()
+    fn(*args)
+    once = time.perf_counter() - start
+    return max(1, int(np.ceil(min_time / max(once, 1e-9))))
+
+
+def _time_per_call(fn, args, loops: int) -> float:
+    """Mean seconds per call over ``loops`` calls, garbage collection off."""
+    gc.disable()
+    try:
+        start = time.perf_counter()
+        for _ in range(loops):
+            fn(*args)
+        return (time.perf_counter() - start) / loops
+    finally:
+        gc.enable()
+
+
+def time_case(case: Case, data: dict, repeats: int = 5, min_time: float = 0.05) -> dict:
+    """Median seconds per call of slamcourse, scipy and the input copy, timed interleaved."""
+    ours = [data[k] for k in case.args]
+    theirs = [data[k] for k in case.their_args or case.args]
+    if not case.same(case.ours(*ours), case.theirs(*theirs)):
+        raise AssertionError(f"{case.name}: slamcourse and scipy disagree")
+    runs = {
+        "slamcourse": (case.ours, ours),
+        "scipy": (case.theirs, theirs),
+        "copy": (_copy_inputs, ours),
+    }
+    loops = {key: _loops_for(fn, args, min_time) for key, (fn, args) in runs.items()}
+    times = {key: [] for key in runs}
+    for r in range(repeats):
+        order = ["slamcourse", "scipy"] if r % 2 == 0 else ["scipy", "slamcourse"]
+        for key in order + ["copy"]:
+            fn, args = runs[key]
+            times[key].append(_time_per_call(fn, args, loops[key]))
+    return {key: statistics.median(values) for key, values in times.items()}
+
+
+def _nbytes(result) -> int:
+    """Bytes of a result (an array or a tuple of arrays)."""
+    return sum(np.asarray(a).nbytes for a in (result if isinstance(result, tuple) else (result,)))
+
+
+def peak_memory(fn, args) -> tuple[int, int]:
+    """``(peak bytes allocated while fn(*args) runs, bytes of its output)``, via tracemalloc."""
+    gc.collect()
+    tracemalloc.start()
+    try:
+        base, _ = tracemalloc.get_traced_memory()
+        result = fn(*args)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    return peak - base, _nbytes(result)
+
+
+def memory_case(case: Case, data: dict) -> dict:
+    """slamcourse's peak memory as ``(input + peak) / (input + output)``, and ``input + output``.
+
+    scipy is not measured: its Cython kernels allocate their outputs outside numpy's allocator,
+    where tracemalloc cannot see them.
+    """
+    ours = [data[k] for k in case.args]
+    in_bytes = _nbytes(tuple(ours))
+    peak, out_bytes = peak_memory(case.ours, ours)
+    total = in_bytes + out_bytes
+    return {"in_out_mb": total / 2**20, "slamcourse": (in_bytes + peak) / total}
+
+
+def format_time(seconds: float) -> str:
+    """Seconds in a readable unit: ``12.3 µs``, ``4.56 ms``, ``1.23 s``."""
+    for unit, scale in (("s", 1.0), ("ms", 1e-3), ("µs", 1e-6)):
+        if seconds >= scale:
+            return f"{seconds / scale:.3g} {unit}"
+    return f"{seconds / 1e-9:.3g} ns"
+
+
+def format_n(n: int) -> str:
+    """A size as ``1``, ``1e3``, ``1e6`` (powers of ten) or in digits."""
+    exponent = len(str(n)) - 1
+    return f"1e{exponent}" if exponent > 0 and n == 10**exponent else str(n)
+
+
+def format_table(header, rows, markdown: bool) -> str:
+    """Rows of strings as a Markdown table or as aligned plain text."""
+    if markdown:
+        lines = [header, ["---"] * len(header), *rows]
+        return "\n".join("| " + " | ".join(row) + " |" for row in lines)
+    widths = [max(len(row[i]) for row in [header, *rows]) for i in range(len(header))]
+    lines = [header, ["-" * w for w in widths], *rows]
+    return "\n".join(
+        "  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)) for row in lines
+    )
+
+
+def goal_misses(timings: dict, memory: dict) -> list[str]:
+    """Which goals are missed: N=1e6 ratio <= 1/goal, N=1 ratio <= 1, memory <= 2."""
+    misses = []
+    for (case, n), t in timings.items():
+        ratio = t["slamcourse"] / t["scipy"]
+        limit = 1.0 / case.goal if n == max(SIZES) else 1.0
+        if n in (1, max(SIZES)) and ratio > limit:
+            misses.append(f"{case.name} at N = {format_n(n)}: ratio {ratio:.2f} > {limit:.2f}")
+    for case, m in memory.items():
+        if m["slamcourse"] > 2.0:
+            misses.append(f"{case.name}: peak memory {m['slamcourse']:.2f} x (input + output) > 2")
+    return misses
+
+
+def machine() -> str:
+    """One line about the machine and the versions."""
+    cpu = platform.processor() or "unknown CPU"
+    if os.path.exists("/proc/cpuinfo"):
+        with open("/proc/cpuinfo") as f:
+            cpu = next(
+                (ln.split(":", 1)[1].strip() for ln in f if ln.startswith("model name")), cpu
+            )
+    threads = os.environ.get("OPENBLAS_NUM_THREADS", "unset")
+    return (
+        f"{cpu}, {os.cpu_count()} logical cores; Python {platform.python_version()}, "
+        f"numpy {np.__version__}, scipy {scipy.__version__}, slamcourse {sc.__version__}; "
+        f"OPENBLAS_NUM_THREADS={threads}"
+    )
+
+
+def run(sizes, cases=CASES, repeats=5, min_time=0.05, markdown=False, out=sys.stdout) -> dict:
+    """Time every case at every size, measure memory at N = 1e6, print the tables."""
+    timings, memory = {}, {}
+    for n in sizes:
+        data = make_data(n)
+        for case in cases:
+            timings[case, n] = time_case(case, data, repeats, min_time)
+            if n == max(SIZES):
+                memory[case] = memory_case(case, data)
+        del data
+    header = ["conversion", "N", "slamcourse", "scipy", "slamcourse / scipy", "copy of input"]
+    rows = [
+        [
+            case.name,
+            format_n(n),
+            format_time(t["slamcourse"]),
+            format_time(t["scipy"]),
+            f"{t['slamcourse'] / t['scipy']:.2f}",
+            format_time(t["copy"]),
+        ]
+        for case in cases
+        for n in sizes
+        for t in [timings[case, n]]
+    ]
+    print(f"Machine: {machine()}\n", file=out)
+    print(format_table(header, rows, markdown), file=out)
+    if memory:
+        header = ["conversion (N = 1e6)", "input + output", "slamcourse peak"]
+        rows = [
+            [case.name, f"{m['in_out_mb']:.0f} MiB", f"{m['slamcourse']:.2f} x"]
+            for case, m in memory.items()
+        ]
+        print("\nPeak memory, (input + peak allocated) / (input + output):\n", file=out)
+        print(format_table(header, rows, markdown), file=out)
+    misses = goal_misses(timings, memory)
+    print("\nGoals missed:" if misses else "\nAll goals met.", file=out)
+    for miss in misses:
+        print(f"- {miss}", file=out)
+    return {"timings": timings, "memory": memory, "misses": misses}
+
+
+def main(argv=None) -> int:
+    """Command line: see the module docstring."""
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--quick", action="store_true", help="N = 1 and 1e3 only")
+    parser.add_argument("--markdown", action="store_true", help="print Markdown tables")
+    parser.add_argument("--repeats", type=int, default=5, help="repeats per median (>= 5)")
+    parser.add_argument("--min-time", type=float, default=0.05, help="seconds per repeat")
+    parser.add_argument("--only", help="comma-separated substrings of conversion names")
+    args = parser.parse_args(argv)
+    if args.repeats < 5:
+        parser.error("--repeats: the median needs at least 5 repeats")
+    cases = [c for c in CASES if not args.only or any(s in c.name for s in args.only.split(","))]
+    run(QUICK_SIZES if args.quick else SIZES, cases, args.repeats, args.min_time, args.markdown)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

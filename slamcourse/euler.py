@@ -1,0 +1,170 @@
+r"""Euler angles (欧拉角), intrinsic Z-Y-X: yaw (偏航), pitch (俯仰), roll (滚转), and gimbal lock.
+
+The rotation first turns by yaw about z, then by pitch about the new y, then by roll about the
+newest x, so
+
+.. math::
+    R = R_z(y) R_y(p) R_x(r) = \begin{bmatrix}
+        c_y c_p & c_y s_p s_r - s_y c_r & c_y s_p c_r + s_y s_r \\
+        s_y c_p & s_y s_p s_r + c_y c_r & s_y s_p c_r - c_y s_r \\
+        -s_p & c_p s_r & c_p c_r
+    \end{bmatrix}
+
+with yaw ``y``, pitch ``p``, roll ``r`` and :math:`c_y = \cos y`, :math:`s_p = \sin p`, etc.
+At pitch = ±90° (gimbal lock, 万向锁) the matrix depends only on yaw - roll (pitch = +90°) or
+yaw + roll (pitch = -90°), so the angles are not unique there.
+"""
+
+from __future__ import annotations
+
+import warnings
+from functools import partial
+
+import numpy as np
+
+from ._blocks import blockwise
+from ._validation import as_array, check_positive
+from .rotation import ROTATION_TOL, as_rotation_matrix
+
+#: Default gimbal-lock tolerance on :math:`\cos p = \sqrt{R_{00}^2 + R_{10}^2}`. Below it
+#: roll is set to 0; the angles then rebuild ``R`` to within about ``lock_tol`` (the lost
+#: entries are of that size), so it is kept at a few units of rounding. A matrix built at
+#: pitch = ±pi/2 in float64 has :math:`\cos p \approx 6\times10^{-17}`.
+LOCK_TOL = 1e-15
+
+
+class GimbalLockWarning(UserWarning):
+    """Matrices at gimbal lock (pitch = ±90°) were converted to Euler angles with roll = 0."""
+
+
+def _euler_zyx_to_matrix_rows(yaw, pitch, roll):
+    """Kernel: the entries of ``Rz(yaw) Ry(pitch) Rx(roll)`` (see the module docstring)."""
+    cy, sy = np.cos(yaw), np.sin(yaw)
+    cp, sp = np.cos(pitch), np.sin(pitch)
+    cr, sr = np.cos(roll), np.sin(roll)
+    spsr, spcr = sp * sr, sp * cr
+    rows = [
+        cy * cp, cy * spsr - sy * cr, cy * spcr + sy * sr,
+        sy * cp, sy * spsr + cy * cr, sy * spcr - cy * sr,
+        -sp, cp * sr, cp * cr,
+    ]  # fmt: skip
+    return np.stack(rows, axis=1).reshape(-1, 3, 3)
+
+
+def _without_minus_pi(angle):
+    """Map -pi (what ``atan2(-0.0, x < 0)`` returns) to +pi, so angles lie in (-pi, pi]."""
+    return np.where(angle == -np.pi, np.pi, angle)
+
+
+def _matrix_to_euler_zyx_rows(R, lock_tol):
+    r"""Kernel: (yaw, pitch, roll, locked) of rotation matrices ``R`` (n, 3, 3).
+
+    Away from the lock: :math:`c_p = \sqrt{R_{00}^2 + R_{10}^2}`,
+    :math:`p = \operatorname{atan2}(-R_{20}, c_p)`, :math:`y = \operatorname{atan2}(R_{10}, R_{00})`
+    (so :math:`c_y = R_{00} / c_p`, :math:`s_y = R_{10} / c_p`), and roll from what is left,
+    :math:`R_z(y)^T R = R_y(p) R_x(r)`, whose entries (1, 1) and (1, 2) are :math:`c_r` and
+    :math:`-s_r`: :math:`r = \mathrm{atan2}(s_y R_{02} - c_y R_{12}, c_y R_{11} - s_y R_{01})`.
+    At the lock (:math:`c_p <` ``lock_tol``): :math:`r = 0`, :math:`p = \pm\pi/2` (the sign of
+    :math:`-R_{20}`) and :math:`y = \operatorname{atan2}(-R_{01}, R_{11})`.
+    """
+    r00, r10, r20 = R[:, 0, 0], R[:, 1, 0], R[:, 2, 0]
+    r01, r11, r02, r12 = R[:, 0, 1], R[:, 1, 1], R[:, 0, 2], R[:, 1, 2]
+    cos_pitch = np.sqrt(r00 * r00 + r10 * r10)
+    locked = cos_pitch < lock_tol
+    # cos and sin of yaw = atan2(r10, r00), without evaluating cos and sin
+    inv = 1.0 / np.where(locked, 1.0, cos_pitch)
+    cy, sy = r00 * inv, r10 * inv
+    yaw = np.where(locked, np.arctan2(-r01, r11), np.arctan2(r10, r00))
+    pitch = np.where(locked, np.copysign(0.5 * np.pi, -r20), np.arctan2(-r20, cos_pitch))
+    roll = np.where(locked, 0.0, np.arctan2(sy * r02 - cy * r12, cy * r11 - sy * r01))
+    return _without_minus_pi(yaw), pitch, _without_minus_pi(roll), locked
+
+
+def euler_zyx_to_matrix(yaw, pitch, roll):
+    r"""Rotation matrix of intrinsic Z-Y-X Euler angles, :math:`R = R_z(y) R_y(p) R_x(r)`.
+
+    The entries are those of the module docstring, e.g. :math:`R_{00} = c_y c_p`,
+    :math:`R_{20} = -s_p`, :math:`R_{21} = c_p s_r`.
+
+    Parameters
+    ----------
+    yaw, pitch, roll : array_like
+        Angles in radians (any real values); they broadcast together.
+
+    Returns
+    -------
+    numpy.ndarray, shape ``broadcast(yaw, pitch, roll).shape + (3, 3)``
+        Rotation matrices.
+
+    Raises
+    ------
+    ValueError
+        If an angle is not finite or the shapes do not broadcast.
+    """
+    yaw, pitch, roll = as_array(yaw, "yaw"), as_array(pitch, "pitch"), as_array(roll, "roll")
+    return blockwise(_euler_zyx_to_matrix_rows, [(yaw, 0), (pitch, 0), (roll, 0)], (3, 3))
+
+
+def matrix_to_euler_zyx(R, tol: float = ROTATION_TOL, lock_tol: float = LOCK_TOL):
+    r"""Intrinsic Z-Y-X Euler angles (yaw, pitch, roll) of rotation matrices.
+
+    One consistent extraction (neither ``arcsin`` nor three independent ``atan2``):
+
+    .. math::
+        p = \operatorname{atan2}\!\left(-R_{20}, \sqrt{R_{00}^2 + R_{10}^2}\right), \quad
+        y = \operatorname{atan2}(R_{10}, R_{00}), \quad
+        r = \operatorname{atan2}(s_y R_{02} - c_y R_{12},\; c_y R_{11} - s_y R_{01}),
+
+    where roll is read from :math:`R_z(y)^T R = R_y(p) R_x(r)`, so whatever rounding
+    is in yaw, roll compensates it and the three angles rebuild ``R`` to rounding, also close
+    to the lock. Pitch from ``atan2`` keeps full precision near ±90°, where ``arcsin`` loses
+    half the digits.
+
+    Gimbal lock: when :math:`\cos p = \sqrt{R_{00}^2 + R_{10}^2} <` ``lock_tol``, only
+    yaw - roll (pitch = +90°) or yaw + roll (pitch = -90°) is defined. Then roll = 0,
+    pitch = ±pi/2 exactly and :math:`y = \operatorname{atan2}(-R_{01}, R_{11})`, and one
+    :class:`GimbalLockWarning` per call says how many matrices were at the lock.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+    tol : float, optional
+        Largest accepted :math:`\lVert R^T R - I \rVert_F`, default ``1e-6``.
+    lock_tol : float, optional
+        Gimbal-lock threshold on :math:`\cos p`, default ``1e-15``. The angles returned at
+        the lock rebuild ``R`` to about ``lock_tol``, so keep it small.
+
+    Returns
+    -------
+    yaw : numpy.ndarray, shape (...)
+        In (-pi, pi].
+    pitch : numpy.ndarray, shape (...)
+        In [-pi/2, pi/2].
+    roll : numpy.ndarray, shape (...)
+        In (-pi, pi]; 0 at the lock.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not a (batch of) rotation matrix (see
+        :func:`slamcourse.rotation.check_rotation_matrix`) or ``lock_tol`` is not positive.
+
+    Warns
+    -----
+    GimbalLockWarning
+        If any matrix is at the lock.
+    """
+    R = as_rotation_matrix(R, "R", tol)
+    kernel = partial(_matrix_to_euler_zyx_rows, lock_tol=check_positive(lock_tol, "lock_tol"))
+    yaw, pitch, roll, locked = blockwise(kernel, [(R, 2)], [(), (), (), ()])
+    n_locked = np.count_nonzero(locked)
+    if n_locked:
+        warnings.warn(
+            f"{n_locked} of {np.size(locked)} matrices at gimbal lock (cos(pitch) < lock_tol = "
+            f"{lock_tol:g}): roll set to 0, yaw carries yaw - roll (pitch = +90 deg) or "
+            "yaw + roll (pitch = -90 deg)",
+            GimbalLockWarning,
+            stacklevel=2,
+        )
+    return yaw, pitch, roll

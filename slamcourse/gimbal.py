@@ -1,0 +1,262 @@
+r"""The interactive gimbal of notebook 04: three sliders drive a Z-Y-X gimbal and a live readout.
+
+:func:`gimbal_widget` returns an ipywidgets layout: sliders for yaw, pitch and roll in degrees,
+beside them the 3D drawing of :func:`slamcourse.plot.plot_gimbal` and a readout of
+
+- the matrix :math:`R = R_z(\text{yaw}) R_y(\text{pitch}) R_x(\text{roll})`,
+- the rank and the smallest singular value of the Jacobian of (yaw, pitch, roll) -> R
+  (:func:`euler_zyx_jacobian`), and
+- a warning within 1° of the gimbal lock at pitch = ±90°, where the rank drops from 3 to 2.
+
+The readout is a pure function (:func:`gimbal_readout` computes it, :func:`readout_html` shows
+it), so it is tested without a browser. The figure is rendered to a PNG with matplotlib's Agg
+canvas (no pyplot, whatever the backend) and put into an ``ipywidgets.Output``; each slider
+change replaces it, which works with the inline backend and in a static page alike.
+
+Like the rest of slamcourse the functions take radians; only the sliders speak degrees.
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validation import as_array, check_positive
+from .euler import euler_zyx_to_matrix
+from .rotation import rotx, roty, rotz
+from .skew import hat
+
+#: How close to pitch = ±90° the readout warns of gimbal lock (radians, = 1°).
+LOCK_MARGIN = np.deg2rad(1.0)
+
+#: A singular value of the Jacobian counts towards its rank if it is larger than this times the
+#: largest one. The smallest is ``sqrt(2 (1 - |sin(pitch)|))``, about ``cos(pitch)`` near the lock
+#: (1.7e-6 at 89.9999°); at ±90° in float64 it is rounding, about 2e-16.
+RANK_TOL = 1e-10
+
+#: Slider limits in degrees: yaw and roll in [-180, 180], pitch in [-90, 90].
+SLIDER_LIMITS = {"yaw": (-180.0, 180.0), "pitch": (-90.0, 90.0), "roll": (-180.0, 180.0)}
+
+_E = np.eye(3)
+
+
+def euler_zyx_jacobian(yaw, pitch, roll):
+    r"""Jacobian of the map (yaw, pitch, roll) -> R of intrinsic Z-Y-X Euler angles.
+
+    With :math:`R = R_z(\psi) R_y(\theta) R_x(\phi)` (yaw :math:`\psi`, pitch :math:`\theta`,
+    roll :math:`\phi`) and :math:`\frac{d}{da} R_k(a) = e_k^\wedge R_k(a)`, the three partial
+    derivatives are
+
+    .. math::
+        \frac{\partial R}{\partial \psi} = e_z^\wedge R_z R_y R_x, \qquad
+        \frac{\partial R}{\partial \theta} = R_z\, e_y^\wedge R_y R_x, \qquad
+        \frac{\partial R}{\partial \phi} = R_z R_y\, e_x^\wedge R_x,
+
+    and the Jacobian stacks them, each flattened row by row, as its three columns. Its rank is
+    3 except at pitch = ±90°, where :math:`R_z R_y e_x = \mp e_z` makes the roll column equal to
+    :math:`\mp` the yaw column (gimbal lock). Each column is :math:`\omega_k^\wedge R` with the
+    axes :math:`\omega = (e_z, R_z e_y, R_z R_y e_x)`, so :math:`J^T J = 2\,[\omega_i \cdot
+    \omega_j]` and the singular values are :math:`\sqrt{2}` and
+    :math:`\sqrt{2 (1 \pm \sin\theta)}`: :math:`\det(J^T J) = 8 \cos^2\theta`.
+
+    Parameters
+    ----------
+    yaw, pitch, roll : array_like
+        Angles in radians; they broadcast against each other.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 9, 3)
+        ``J[..., 3 * i + j, k]`` is the derivative of ``R[..., i, j]`` by angle ``k``
+        (0 yaw, 1 pitch, 2 roll).
+    """
+    yaw = as_array(yaw, "yaw")
+    pitch = as_array(pitch, "pitch")
+    roll = as_array(roll, "roll")
+    Rz, Ry, Rx = rotz(yaw), roty(pitch), rotx(roll)
+    e_x, e_y, e_z = hat(_E[0]), hat(_E[1]), hat(_E[2])
+    columns = [e_z @ Rz @ Ry @ Rx, Rz @ e_y @ Ry @ Rx, Rz @ Ry @ e_x @ Rx]
+    batch = np.broadcast_shapes(*(c.shape[:-2] for c in columns))
+    flat = [np.broadcast_to(c, batch + (3, 3)).reshape(batch + (9,)) for c in columns]
+    return np.stack(flat, axis=-1)
+
+
+@dataclass(frozen=True)
+class GimbalReadout:
+    """What the gimbal readout shows for one (yaw, pitch, roll).
+
+    Attributes
+    ----------
+    R : numpy.ndarray, shape (3, 3)
+        The rotation matrix ``Rz(yaw) Ry(pitch) Rx(roll)``.
+    singular_values : numpy.ndarray, shape (3,)
+        Singular values of the Jacobian (:func:`euler_zyx_jacobian`), largest first.
+    rank : int
+        How many of them exceed ``rank_tol`` times the largest: 3, or 2 at the lock.
+    degrees_from_lock : float
+        ``90 - |pitch|`` in degrees.
+    near_lock : bool
+        True within the lock margin (1° by default) of pitch = ±90°.
+    pitch_sign : int
+        +1 for pitch >= 0, -1 below: which lock is near (+90° or -90°).
+    """
+
+    R: np.ndarray
+    singular_values: np.ndarray
+    rank: int
+    degrees_from_lock: float
+    near_lock: bool
+    pitch_sign: int
+
+    @property
+    def smallest_singular_value(self) -> float:
+        """The smallest singular value of the Jacobian, ``sqrt(2 (1 - |sin(pitch)|))``."""
+        return float(self.singular_values[-1])
+
+
+def gimbal_readout(yaw, pitch, roll, lock_margin=LOCK_MARGIN, rank_tol=RANK_TOL) -> GimbalReadout:
+    r"""The readout of the gimbal at one (yaw, pitch, roll): R, the Jacobian's rank, the lock.
+
+    Parameters
+    ----------
+    yaw, pitch, roll : float
+        Intrinsic Z-Y-X Euler angles in radians.
+    lock_margin : float, optional
+        Warn when :math:`\pi/2 - |\text{pitch}|` is at most this (radians); default 1°.
+    rank_tol : float, optional
+        Relative threshold of the numerical rank, see :data:`RANK_TOL`.
+
+    Returns
+    -------
+    GimbalReadout
+    """
+    angles = as_array([yaw, pitch, roll], "yaw, pitch, roll", (3,))
+    lock_margin = check_positive(lock_margin, "lock_margin")
+    rank_tol = check_positive(rank_tol, "rank_tol")
+    yaw, pitch, roll = angles
+    R = euler_zyx_to_matrix(yaw, pitch, roll)
+    singular_values = np.linalg.svd(euler_zyx_jacobian(yaw, pitch, roll), compute_uv=False)
+    rank = int(np.count_nonzero(singular_values > rank_tol * singular_values[0]))
+    from_lock = 0.5 * np.pi - abs(pitch)
+    return GimbalReadout(R, singular_values, rank, float(np.rad2deg(from_lock)),
+                         bool(from_lock <= lock_margin), 1 if pitch >= 0 else -1)
+
+
+def readout_html(readout: GimbalReadout) -> str:
+    """The readout as a small HTML block: the matrix, the rank line, and the lock warning."""
+    rows = "".join(
+        "<tr>" + "".join(f"<td style='padding:0 6px;text-align:right'>{x + 0.0:.4f}</td>"
+                         for x in row) + "</tr>"
+        for row in readout.R
+    )
+    html = [
+        "<div style='font-family:monospace;font-size:13px'>",
+        "<b>R = Rz(yaw) Ry(pitch) Rx(roll)</b>",
+        f"<table style='border-left:1px solid;border-right:1px solid'>{rows}</table>",
+        f"<div>rank of the Jacobian d(R)/d(yaw, pitch, roll): <b>{readout.rank}</b></div>",
+        f"<div>smallest singular value: <b>{readout.smallest_singular_value:.2e}</b></div>",
+    ]
+    if readout.near_lock:
+        combination = "yaw - roll" if readout.pitch_sign > 0 else "yaw + roll"
+        html.append(
+            "<div style='margin-top:6px;padding:4px 6px;background:#fde2e2;color:#8b0000;"
+            "border:1px solid #8b0000'><b>&#9888; Gimbal lock</b>: pitch is "
+            f"{readout.degrees_from_lock:.2f}&deg; from {90 * readout.pitch_sign:+d}&deg;. "
+            "The roll axis lies (almost) on the yaw axis: the matrix depends (almost) only on "
+            f"{combination}, and one degree of freedom is lost.</div>"
+        )
+    html.append("</div>")
+    return "".join(html)
+
+
+def gimbal_png(yaw, pitch, roll, size=4.8, dpi=80) -> bytes:
+    """A PNG of :func:`slamcourse.plot.plot_gimbal` at (yaw, pitch, roll) in radians.
+
+    Drawn on a pyplot-free matplotlib ``Figure`` with the Agg canvas, so it needs no backend and
+    leaves no open figure behind.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from .plot import new_3d_axes, plot_gimbal
+
+    fig = Figure(figsize=(size, size), dpi=dpi)
+    FigureCanvasAgg(fig)
+    ax = new_3d_axes(fig, title=(f"yaw {np.rad2deg(yaw):.1f}°, pitch {np.rad2deg(pitch):.1f}°, "
+                                 f"roll {np.rad2deg(roll):.1f}°"))
+    plot_gimbal(ax, yaw, pitch, roll)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png")
+    return buffer.getvalue()
+
+
+class GimbalView:
+    """The widgets of the interactive gimbal and the function that updates them.
+
+    Attributes
+    ----------
+    sliders : dict of str -> ipywidgets.FloatSlider
+        ``"yaw"``, ``"pitch"``, ``"roll"``, in degrees (descriptions ``"yaw (deg)"``, ...).
+    readout : ipywidgets.HTML
+        :func:`readout_html` of the current angles.
+    figure : ipywidgets.Output
+        Holds one PNG of the gimbal, replaced on every change.
+    layout : ipywidgets.HBox
+        Sliders and readout on the left, the figure on the right.
+    """
+
+    def __init__(self, yaw=30.0, pitch=20.0, roll=10.0, step=0.5):
+        import ipywidgets as widgets
+
+        start = {"yaw": yaw, "pitch": pitch, "roll": roll}
+        self.sliders = {
+            name: widgets.FloatSlider(
+                value=start[name], min=low, max=high, step=step, description=f"{name} (deg)",
+                continuous_update=False, readout_format=".1f",
+                style={"description_width": "80px"}, layout=widgets.Layout(width="340px"),
+            )
+            for name, (low, high) in SLIDER_LIMITS.items()
+        }
+        self.readout = widgets.HTML()
+        self.figure = widgets.Output(layout=widgets.Layout(width="400px", height="400px"))
+        self.layout = widgets.HBox(
+            [widgets.VBox([*self.sliders.values(), self.readout]), self.figure]
+        )
+        for slider in self.sliders.values():
+            slider.observe(self.update, names="value")
+        self.update()
+
+    def angles(self) -> np.ndarray:
+        """The slider values as (yaw, pitch, roll) in radians."""
+        return np.deg2rad([self.sliders[name].value for name in SLIDER_LIMITS])
+
+    def update(self, change=None) -> None:
+        """Recompute the readout and redraw the gimbal from the sliders (the observer)."""
+        yaw, pitch, roll = self.angles()
+        self.readout.value = readout_html(gimbal_readout(yaw, pitch, roll))
+        png = base64.b64encode(gimbal_png(yaw, pitch, roll)).decode("ascii")
+        self.figure.outputs = ({
+            "output_type": "display_data",
+            "data": {"image/png": png, "text/plain": "<gimbal figure>"},
+            "metadata": {},
+        },)
+
+
+def gimbal_widget(yaw=30.0, pitch=20.0, roll=10.0):
+    """The interactive gimbal: sliders for yaw, pitch, roll (degrees), readout and 3D drawing.
+
+    Parameters
+    ----------
+    yaw, pitch, roll : float, optional
+        Start values in degrees.
+
+    Returns
+    -------
+    ipywidgets.HBox
+        Display it (make it the last expression of a cell). Its observers live in a
+        :class:`GimbalView`; use that class to reach the sliders from code.
+    """
+    return GimbalView(yaw, pitch, roll).layout

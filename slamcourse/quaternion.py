@@ -1,0 +1,765 @@
+r"""Quaternions (四元数): algebra, rotating points, conversions and slerp.
+
+A quaternion is stored as ``[w, x, y, z]`` = ``[s, v]``, scalar first (as on the slides;
+Eigen's ``coeffs()``, SciPy's default and ROS/TUM files use ``[x, y, z, w]``), and multiplies
+with the Hamilton product (``ij = k``):
+
+.. math:: q_a q_b = [\, s_a s_b - v_a^T v_b,\; s_a v_b + s_b v_a + v_a \times v_b \,].
+
+The unit quaternion of the rotation by the angle :math:`\theta` about the unit axis :math:`n`
+is :math:`q = [\cos(\theta/2),\, n \sin(\theta/2)]`; ``q`` and ``-q`` are the same rotation
+(double cover). It rotates a point ``p`` as :math:`p' = q\, [0, p]\, q^{-1}`.
+
+Every function that uses a quaternion as a rotation accepts any non-zero scale: the rotation
+of ``q`` is that of ``q / |q|`` (so norms of 1e-3 or 1e3 are fine and nothing needs to be
+normalised first). Conversions to quaternions return unit quaternions; those that pick one
+of ``q`` and ``-q`` (:func:`matrix_to_quat`, and the angle in [0, pi] of
+:func:`quat_to_axis_angle` and :func:`quat_to_rotvec`) take the one whose first non-zero
+component is positive, so ``w >= 0``.
+
+Norm limits: a quaternion with norm below ``MIN_NORM`` (1.5e-154) counts as the zero
+quaternion, which is no rotation and has no inverse; one above ``MAX_NORM`` (1.3e154) is refused
+because its squared norm overflows. Both are ``ValueError``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._blocks import blockwise
+from ._validation import as_array
+from .euler import LOCK_TOL, matrix_to_euler_zyx
+from .rotation import ROTATION_TOL, as_rotation_matrix
+
+#: Smallest accepted quaternion norm, :math:`\sqrt{\text{smallest normal float64}}` (1.5e-154):
+#: below it :math:`|q|^2` underflows, so such a quaternion counts as zero.
+MIN_NORM = math.sqrt(np.finfo(np.float64).tiny)
+
+#: Largest accepted quaternion norm, :math:`\sqrt{\text{largest float64}}` (1.3e154): above it
+#: :math:`|q|^2` overflows.
+MAX_NORM = math.sqrt(np.finfo(np.float64).max)
+
+#: Below this angle (radians) :func:`rotvec_to_quat` takes :math:`\sin(\theta/2)/\theta` from
+#: its Taylor series :math:`1/2 - \theta^2/48`; the first omitted term, :math:`\theta^4/3840`,
+#: is below 3e-20 there, far under the rounding of the terms kept.
+TAYLOR_THRESHOLD = 1e-4
+
+#: The axis returned for the angle 0, where every axis describes the identity (the same as
+#: :func:`slamcourse.matrix_to_axis_angle`).
+DEFAULT_AXIS = np.array([1.0, 0.0, 0.0])
+
+#: Multiplying by this conjugates: :math:`q^* = [s, -v]`.
+_CONJUGATE = np.array([1.0, -1.0, -1.0, -1.0])
+
+
+# --- validation ----------------------------------------------------------------------------
+
+
+def _as_quat(q, name: str, allow_zero: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """Return ``q`` as a float64 array (..., 4) and its squared norm, or raise ``ValueError``.
+
+    Checks the shape, that the values are finite and that every norm is at most ``MAX_NORM``
+    and, unless ``allow_zero``, at least ``MIN_NORM``.
+    """
+    q = as_array(q, name, (4,))
+    n2 = np.einsum("...i,...i->...", q, q)
+    low = 0.0 if allow_zero else MIN_NORM * MIN_NORM
+    outside = (n2 < low) | (n2 > MAX_NORM * MAX_NORM)
+    if np.any(outside):
+        index = tuple(int(i) for i in np.argwhere(outside)[0])
+        where = f" at index {index}" if index else ""
+        norm = math.hypot(*q[index])
+        if norm < MIN_NORM:
+            raise ValueError(
+                f"{name}: zero quaternion{where}: expected a norm of at least {MIN_NORM:.3g}, "
+                f"got {norm:.3g} (the zero quaternion is no rotation and has no inverse)"
+            )
+        raise ValueError(
+            f"{name}: quaternion too large{where}: expected a norm of at most {MAX_NORM:.3g} "
+            f"(its square must not overflow), got {norm:.3g}"
+        )
+    return q, n2
+
+
+# --- kernels: plain formulas on rows (n, ...), run by blockwise ------------------------------
+
+
+def _columns(*cols) -> np.ndarray:
+    """The arrays ``cols`` (each (n,)) side by side, as an (n, len(cols)) array."""
+    out = np.empty((cols[0].shape[0], len(cols)))
+    for i, col in enumerate(cols):
+        out[:, i] = col
+    return out
+
+
+def _dot(a, b):
+    """Row-wise dot product of (n, 3) arrays: :math:`a^T b`."""
+    return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
+
+
+def _cross(a, b):
+    """Row-wise cross product of (n, 3) arrays: :math:`a \\times b`."""
+    ax, ay, az = a.T
+    bx, by, bz = b.T
+    return _columns(ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx)
+
+
+def _squared_norm(q):
+    """Row-wise :math:`|q|^2 = w^2 + x^2 + y^2 + z^2` of (n, 4) arrays."""
+    w, x, y, z = q.T
+    return w * w + x * x + y * y + z * z
+
+
+def _first_component_positive(q):
+    """Of ``q`` and ``-q`` (the same rotation), per row (n, 4), the one whose first non-zero
+    component is positive: the one with ``w > 0``, and when ``w = 0`` (an angle of exactly pi)
+    the one whose axis has its first non-zero component positive."""
+    w, x, y, z = q.T
+    first = np.where(w != 0.0, w, np.where(x != 0.0, x, np.where(y != 0.0, y, z)))
+    return np.copysign(1.0, first)[:, None] * q
+
+
+def _product_rows(qa, qb):
+    r"""Kernel: the Hamilton product :math:`[s_a s_b - v_a^T v_b,\; s_a v_b + s_b v_a +
+    v_a \times v_b]`."""
+    sa, va = qa[:, :1], qa[:, 1:]
+    sb, vb = qb[:, :1], qb[:, 1:]
+    out = np.empty(qa.shape)
+    out[:, 0] = sa[:, 0] * sb[:, 0] - _dot(va, vb)
+    out[:, 1:] = sa * vb + sb * va + _cross(va, vb)
+    return out
+
+
+def _rotate_rows(q, p):
+    r"""Kernel: :math:`p' = p + \tfrac{2}{|q|^2} \left(w\, (v \times p) + v \times (v \times p)
+    \right)`, which equals the vector part of :math:`q [0, p] q^{-1}`."""
+    w, v = q[:, :1], q[:, 1:]
+    s = 2.0 / _squared_norm(q)
+    t = _cross(v, p)
+    return p + s[:, None] * (w * t + _cross(v, t))
+
+
+def _quat_to_matrix_rows(q):
+    r"""Kernel: the rotation matrix of ``q / |q|`` from the products :math:`2 ab / |q|^2`."""
+    w, x, y, z = q.T
+    s = 2.0 / _squared_norm(q)
+    xs, ys, zs = x * s, y * s, z * s
+    wx, wy, wz = w * xs, w * ys, w * zs
+    xx, xy, xz = x * xs, x * ys, x * zs
+    yy, yz, zz = y * ys, y * zs, z * zs
+    R = np.empty((q.shape[0], 3, 3))
+    R[:, 0, 0], R[:, 0, 1], R[:, 0, 2] = 1.0 - (yy + zz), xy - wz, xz + wy
+    R[:, 1, 0], R[:, 1, 1], R[:, 1, 2] = xy + wz, 1.0 - (xx + zz), yz - wx
+    R[:, 2, 0], R[:, 2, 1], R[:, 2, 2] = xz - wy, yz + wx, 1.0 - (xx + yy)
+    return R
+
+
+def _quat_to_axis_angle_rows(q):
+    r"""Kernel: unit axis and angle in [0, pi]: :math:`\theta = 2 \operatorname{atan2}(|v|, w)`
+    after flipping to ``w >= 0``, :math:`n = v / |v|` (``DEFAULT_AXIS`` when ``v = 0``)."""
+    q = _first_component_positive(q)
+    w, v = q[:, 0], q[:, 1:]
+    norm_v = np.sqrt(_dot(v, v))
+    angle = 2.0 * np.arctan2(norm_v, w)
+    has_axis = norm_v > 0.0
+    axis = np.where(has_axis[:, None], v / np.where(has_axis, norm_v, 1.0)[:, None], DEFAULT_AXIS)
+    return axis, angle
+
+
+def _quat_to_rotvec_rows(q):
+    r"""Kernel: :math:`\theta n = \frac{\theta}{|v|} v` with
+    :math:`\theta = 2 \operatorname{atan2}(|v|, w)` after flipping to ``w >= 0``.
+
+    The ratio :math:`\theta / |v|` has no cancellation: ``atan2`` is accurate to rounding for
+    tiny and large arguments alike, and both are computed from the same :math:`|v|`. When
+    :math:`|v|` is 0 (or its square underflows) the ratio is its limit :math:`2 / w`.
+    """
+    q = _first_component_positive(q)
+    w, v = q[:, 0], q[:, 1:]
+    norm_v = np.sqrt(_dot(v, v))
+    angle = 2.0 * np.arctan2(norm_v, w)
+    has_axis = norm_v > 0.0  # else w > 0, as q is not zero
+    ratio = np.where(
+        has_axis, angle / np.where(has_axis, norm_v, 1.0), 2.0 / np.where(has_axis, 1.0, w)
+    )
+    return ratio[:, None] * v
+
+
+def _rotvec_to_quat_rows(v):
+    r"""Kernel: :math:`q = [\cos(\theta/2),\; \frac{\sin(\theta/2)}{\theta} v]` with
+    :math:`\theta = |v|`, and the Taylor series :math:`\frac{1}{2} - \frac{\theta^2}{48}` below
+    ``TAYLOR_THRESHOLD``."""
+    theta2 = _dot(v, v)
+    theta = np.sqrt(theta2)
+    small = theta < TAYLOR_THRESHOLD
+    ratio = np.where(small, 0.5 - theta2 / 48.0, np.sin(0.5 * theta) / np.where(small, 1.0, theta))
+    out = np.empty((v.shape[0], 4))
+    out[:, 0] = np.cos(0.5 * theta)
+    out[:, 1:] = ratio[:, None] * v
+    return out
+
+
+def _axis_angle_to_quat_rows(axis, angle):
+    r"""Kernel: :math:`q = [\cos(\theta/2),\; n \sin(\theta/2)]` with ``n = axis / |axis|``.
+
+    The axis is first divided by its largest component, so that the squares in its norm
+    neither overflow nor underflow; a zero axis (allowed with the angle 0) gives ``n = 0``.
+    """
+    largest = np.abs(axis).max(axis=1, keepdims=True)
+    u = axis / np.where(largest == 0.0, 1.0, largest)
+    n = u / np.maximum(np.sqrt(_dot(u, u)), 1.0)[:, None]  # |u| >= 1 unless u = 0
+    out = np.empty((axis.shape[0], 4))
+    out[:, 0] = np.cos(0.5 * angle)
+    out[:, 1:] = n * np.sin(0.5 * angle)[:, None]
+    return out
+
+
+def _matrix_to_quat_rows(R):
+    r"""Kernel: the quaternion of rotation matrices, from the row of :math:`4 q q^T` with the
+    largest diagonal entry (Shepperd's method).
+
+    Every entry of :math:`K = 4 q q^T` is linear in ``R``:
+
+    .. math::
+        K = \begin{bmatrix}
+            1 + r_{00} + r_{11} + r_{22} & r_{21} - r_{12} & r_{02} - r_{20} & r_{10} - r_{01} \\
+            r_{21} - r_{12} & 1 + r_{00} - r_{11} - r_{22} & r_{01} + r_{10} & r_{02} + r_{20} \\
+            r_{02} - r_{20} & r_{01} + r_{10} & 1 - r_{00} + r_{11} - r_{22} & r_{12} + r_{21} \\
+            r_{10} - r_{01} & r_{02} + r_{20} & r_{12} + r_{21} & 1 - r_{00} - r_{11} + r_{22}
+        \end{bmatrix}.
+
+    Row ``k`` is :math:`4 q_k q`; the largest diagonal entry :math:`4 q_k^2` is at least 1
+    (the four add up to 4), so that row is ``q`` times a factor of at least 2 and dividing it by
+    its norm gives the unit ``q`` with no cancellation, also when :math:`w \approx 0`, where the
+    textbook formula (divide by :math:`4w`) fails.
+    """
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R.transpose(1, 2, 0)
+    K = np.empty((R.shape[0], 4, 4))
+    K[:, 0, 0] = 1.0 + r00 + r11 + r22
+    K[:, 1, 1] = 1.0 + r00 - r11 - r22
+    K[:, 2, 2] = 1.0 - r00 + r11 - r22
+    K[:, 3, 3] = 1.0 - r00 - r11 + r22
+    K[:, 0, 1] = K[:, 1, 0] = r21 - r12
+    K[:, 0, 2] = K[:, 2, 0] = r02 - r20
+    K[:, 0, 3] = K[:, 3, 0] = r10 - r01
+    K[:, 1, 2] = K[:, 2, 1] = r01 + r10
+    K[:, 1, 3] = K[:, 3, 1] = r02 + r20
+    K[:, 2, 3] = K[:, 3, 2] = r12 + r21
+    largest = np.argmax(np.diagonal(K, axis1=1, axis2=2), axis=1)
+    row = K[np.arange(R.shape[0]), largest]
+    return _first_component_positive(row) / np.sqrt(_squared_norm(row))[:, None]
+
+
+def _euler_zyx_to_quat_rows(yaw, pitch, roll):
+    r"""Kernel: :math:`q_z(\psi)\, q_y(\theta)\, q_x(\phi)` written out (see
+    :func:`euler_zyx_to_quat`)."""
+    cy, sy = np.cos(0.5 * yaw), np.sin(0.5 * yaw)
+    cp, sp = np.cos(0.5 * pitch), np.sin(0.5 * pitch)
+    cr, sr = np.cos(0.5 * roll), np.sin(0.5 * roll)
+    return _columns(
+        cy * cp * cr + sy * sp * sr,
+        cy * cp * sr - sy * sp * cr,
+        cy * sp * cr + sy * cp * sr,
+        sy * cp * cr - cy * sp * sr,
+    )
+
+
+def _slerp_rows(q0, q1, t):
+    r"""Kernel: :math:`q_0 \exp(t \log(q_0^{-1} q_1))` for non-zero ``q0``, ``q1`` (``q0`` is
+    normalised; the scale of ``q1`` drops out of the rotation vector).
+
+    The logarithm is the rotation vector of the relative rotation :math:`q_0^* q_1`, taken with
+    its angle in [0, pi], so the path is the shorter arc; scaling it by ``t`` and mapping it back
+    with :func:`rotvec_to_quat`'s kernel is accurate when ``q0`` and ``q1`` are close.
+    """
+    q0 = q0 / np.sqrt(_squared_norm(q0))[:, None]
+    relative = _product_rows(q0 * _CONJUGATE, q1)
+    step = _rotvec_to_quat_rows(t[:, None] * _quat_to_rotvec_rows(relative))
+    return _product_rows(q0, step)
+
+
+# --- quaternion algebra ----------------------------------------------------------------------
+
+
+def quat_multiply(qa, qb):
+    r"""The Hamilton product :math:`q_a q_b` (``ij = k``) of quaternions ``[w, x, y, z]``.
+
+    .. math:: q_a q_b = [\, s_a s_b - v_a^T v_b,\; s_a v_b + s_b v_a + v_a \times v_b \,]
+
+    It does not commute: :math:`q_a q_b - q_b q_a = [0,\, 2\, v_a \times v_b]`. For unit
+    quaternions it composes rotations like the matrices: ``quat_to_matrix(quat_multiply(qa,
+    qb)) == quat_to_matrix(qa) @ quat_to_matrix(qb)``, and :math:`|q_a q_b| = |q_a| |q_b|`.
+
+    Parameters
+    ----------
+    qa, qb : array_like, shape (..., 4)
+        Quaternions (any, also zero); their leading axes broadcast.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        If an argument does not have shape (..., 4) or is not finite.
+    """
+    qa, qb = as_array(qa, "qa", (4,)), as_array(qb, "qb", (4,))
+    return blockwise(_product_rows, [(qa, 1), (qb, 1)], (4,))
+
+
+def quat_conjugate(q):
+    r"""The conjugate :math:`q^* = [s, -v]`; for a unit quaternion it is the inverse.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions (any, also zero).
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not have shape (..., 4) or is not finite.
+    """
+    return as_array(q, "q", (4,)) * _CONJUGATE
+
+
+def quat_norm(q):
+    r"""The norm :math:`|q| = \sqrt{s^2 + x^2 + y^2 + z^2}`.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions, the zero quaternion included; norms up to ``MAX_NORM`` (1.3e154).
+
+    Returns
+    -------
+    numpy.ndarray, shape (...)
+        A numpy scalar for a single quaternion.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not have shape (..., 4), is not finite, or its norm exceeds ``MAX_NORM``.
+    """
+    _, n2 = _as_quat(q, "q", allow_zero=True)
+    return np.sqrt(n2)[()]
+
+
+def quat_normalize(q):
+    r"""The unit quaternion :math:`q / |q|` (the same rotation as ``q``).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions (norms in [``MIN_NORM``, ``MAX_NORM``] = [1.5e-154, 1.3e154]).
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        The sign is kept: ``q`` with ``w < 0`` gives a unit quaternion with ``w < 0``.
+
+    Raises
+    ------
+    ValueError
+        On a wrong shape, non-finite values, or a zero quaternion (norm below ``MIN_NORM``).
+    """
+    q, n2 = _as_quat(q, "q")
+    return q / np.sqrt(n2)[..., None]
+
+
+def quat_inverse(q):
+    r"""The inverse :math:`q^{-1} = q^* / |q|^2`, so that :math:`q q^{-1} = q^{-1} q = [1, 0]`.
+
+    For a unit quaternion it is the conjugate, and the inverse rotation.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions (norms in [``MIN_NORM``, ``MAX_NORM``] = [1.5e-154, 1.3e154]).
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+
+    Raises
+    ------
+    ValueError
+        On a wrong shape, non-finite values, or a zero quaternion (norm below ``MIN_NORM``),
+        which has no inverse.
+    """
+    q, n2 = _as_quat(q, "q")
+    return q * _CONJUGATE / n2[..., None]
+
+
+def quat_rotate(q, p):
+    r"""Rotate points ``p`` by quaternions ``q``: :math:`p' = q\, [0, p]\, q^{-1}`.
+
+    The product is evaluated in the equivalent, cheaper form (with ``q = [w, v]``)
+
+    .. math:: p' = p + \frac{2}{|q|^2} \left( w\, (v \times p) + v \times (v \times p) \right),
+
+    which follows from expanding :math:`q [0, p] q^* / |q|^2` with
+    :math:`v \times (v \times p) = v (v^T p) - |v|^2 p`. Because of the :math:`q^{-1}` (not
+    :math:`q^*`) it holds for any non-zero ``q``: ``q`` and ``c q`` rotate alike for every
+    :math:`c \ne 0`, so ``q`` need not be normalised. The result equals
+    ``quat_to_matrix(q) @ p``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]``.
+    p : array_like, shape (..., 3)
+        Points (or vectors); the leading axes of ``q`` and ``p`` broadcast, so one ``q``
+        rotates a whole cloud of shape (N, 3).
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        On wrong shapes, non-finite values or a zero quaternion.
+    """
+    q, _ = _as_quat(q, "q")
+    p = as_array(p, "p", (3,))
+    return blockwise(_rotate_rows, [(q, 1), (p, 1)], (3,))
+
+
+# --- conversions -----------------------------------------------------------------------------
+
+
+def axis_angle_to_quat(axis, angle):
+    r"""Unit quaternion of the rotation by ``angle`` about ``axis``:
+    :math:`q = [\cos(\theta/2),\, n \sin(\theta/2)]`.
+
+    (This is the axis-angle -> quaternion formula; the slides swap the two captions, erratum
+    E4.) The quaternion is not flipped to ``w >= 0``: an angle beyond pi gives ``w < 0``, which
+    is the same rotation as ``-q``.
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+        Rotation axes; each is normalised, ``n = axis / |axis|``. A zero axis is accepted only
+        with the angle 0 (every axis gives the identity there), and gives ``[1, 0, 0, 0]``.
+    angle : array_like, shape (...)
+        Angles in radians, any real value. ``axis`` and ``angle`` broadcast over their leading
+        axes.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        Unit quaternions.
+
+    Raises
+    ------
+    ValueError
+        On wrong shapes, non-finite values, or a zero axis with a non-zero angle.
+    """
+    axis = as_array(axis, "axis", (3,))
+    angle = as_array(angle, "angle")
+    bad = ~np.any(axis != 0.0, axis=-1) & (angle != 0.0)
+    if np.any(bad):
+        index = tuple(int(i) for i in np.argwhere(bad)[0])
+        where = f" (first at index {index})" if index else ""
+        raise ValueError(
+            f"axis: expected a non-zero axis for a non-zero angle, got a zero axis with angle "
+            f"{np.broadcast_to(angle, bad.shape)[index]:g}{where}"
+        )
+    return blockwise(_axis_angle_to_quat_rows, [(axis, 1), (angle, 0)], (4,))
+
+
+def quat_to_axis_angle(q):
+    r"""Unit axis and angle in [0, pi] of quaternions (the inverse of :func:`axis_angle_to_quat`).
+
+    .. math::
+        \theta = 2 \operatorname{atan2}(|v|, w), \qquad n = v / |v|,
+
+    after replacing ``q`` by ``-q`` where ``w < 0`` (the same rotation), so θ is in [0, pi].
+    The slides' :math:`\theta = 2 \arccos w` needs a unit quaternion and loses half the digits
+    near θ = 0 (where :math:`w \approx 1`); ``atan2`` is accurate everywhere and, being a ratio,
+    works for any non-zero scale of ``q``.
+
+    Edge cases: at θ = 0 (``v = 0``) the axis is ``DEFAULT_AXIS`` = ``[1, 0, 0]``; at θ = pi
+    exactly (``w = 0``), where ``n`` and ``-n`` are the same rotation, the axis has its first
+    non-zero component positive. ``q`` and ``-q`` give the same axis and angle.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]``, of any norm in [1.5e-154, 1.3e154].
+
+    Returns
+    -------
+    axis : numpy.ndarray, shape (..., 3)
+        Unit axes.
+    angle : numpy.ndarray, shape (...)
+        Angles in [0, pi].
+
+    Raises
+    ------
+    ValueError
+        On a wrong shape, non-finite values or a zero quaternion.
+    """
+    q, _ = _as_quat(q, "q")
+    return blockwise(_quat_to_axis_angle_rows, [(q, 1)], [(3,), ()])
+
+
+def rotvec_to_quat(v):
+    r"""Unit quaternion of rotation vectors ``v = θ n``:
+    :math:`q = [\cos(\theta/2),\; \tfrac{\sin(\theta/2)}{\theta}\, v]`, :math:`\theta = |v|`.
+
+    Written in ``v`` rather than ``n`` there is no axis to normalise; below
+    ``TAYLOR_THRESHOLD`` = 1e-4 rad the factor :math:`\sin(\theta/2)/\theta` comes from its
+    Taylor series :math:`1/2 - \theta^2/48`, so ``v = 0`` gives ``[1, 0, 0, 0]`` exactly and
+    tiny vectors are accurate to rounding. Vectors longer than pi give ``w < 0`` (not flipped).
+
+    Parameters
+    ----------
+    v : array_like, shape (..., 3)
+        Rotation vectors (radians), any length.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        Unit quaternions.
+
+    Raises
+    ------
+    ValueError
+        If ``v`` does not have shape (..., 3) or is not finite.
+    """
+    v = as_array(v, "v", (3,))
+    return blockwise(_rotvec_to_quat_rows, [(v, 1)], (4,))
+
+
+def quat_to_rotvec(q):
+    r"""Rotation vector :math:`\theta n` of quaternions, angle θ in [0, pi].
+
+    With ``q`` replaced by ``-q`` where ``w < 0`` (the same rotation),
+
+    .. math:: \theta n = \frac{2 \operatorname{atan2}(|v|, w)}{|v|}\, v .
+
+    The ratio :math:`\theta / |v|` is computed as it stands: ``atan2`` keeps full relative
+    precision for tiny angles and near pi (``w`` near 0), so the result is accurate to rounding
+    at every angle, with no series needed; at ``v = 0`` the ratio takes its limit ``2 / w`` and
+    the result is 0. Any non-zero scale of ``q`` gives the same result (the formula is a ratio),
+    so ``q`` need not be normalised. At θ = pi exactly the vector has its first non-zero
+    component positive; ``q`` and ``-q`` give the same vector.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]``, of any norm in [1.5e-154, 1.3e154].
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3)
+        Rotation vectors with :math:`|\theta n| \le \pi`.
+
+    Raises
+    ------
+    ValueError
+        On a wrong shape, non-finite values or a zero quaternion.
+    """
+    q, _ = _as_quat(q, "q")
+    return blockwise(_quat_to_rotvec_rows, [(q, 1)], (3,))
+
+
+def quat_to_matrix(q):
+    r"""Rotation matrix of quaternions ``q = [w, x, y, z]``.
+
+    For a unit quaternion the standard formula
+
+    .. math::
+        R = \begin{bmatrix}
+            1 - 2(y^2 + z^2) & 2(xy - wz) & 2(xz + wy) \\
+            2(xy + wz) & 1 - 2(x^2 + z^2) & 2(yz - wx) \\
+            2(xz - wy) & 2(yz + wx) & 1 - 2(x^2 + y^2)
+        \end{bmatrix},
+
+    the matrix of :math:`p \mapsto q [0, p] q^{-1}`. For any other non-zero ``q`` every factor 2
+    is read as :math:`2 / |q|^2`, which gives the rotation of ``q / |q|`` without normalising
+    ``q`` first (so norms like 1e-3 or 1e3 give the same matrix to rounding). ``q`` and ``-q``
+    give the same matrix.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions, of any norm in [1.5e-154, 1.3e154].
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 3)
+        Rotation matrices.
+
+    Raises
+    ------
+    ValueError
+        On a wrong shape, non-finite values or a zero quaternion.
+    """
+    q, _ = _as_quat(q, "q")
+    return blockwise(_quat_to_matrix_rows, [(q, 1)], (3, 3))
+
+
+def matrix_to_quat(R, tol: float = ROTATION_TOL):
+    r"""Unit quaternion of rotation matrices, with ``w >= 0`` (Shepperd's method).
+
+    The textbook :math:`w = \tfrac{1}{2}\sqrt{1 + \operatorname{tr} R}`,
+    :math:`v = (R - R^T)^\vee / (4 w)` divides by ``w`` and fails near θ = pi. Instead, every
+    entry of :math:`4 q q^T` is a linear function of ``R`` (:math:`4w^2 = 1 + \operatorname{tr}
+    R`, :math:`4x^2 = 1 + 2 r_{00} - \operatorname{tr} R`, :math:`4wx = r_{21} - r_{12}`,
+    :math:`4xy = r_{01} + r_{10}`, ...); of the four components the largest in magnitude,
+    :math:`q_k` with :math:`4 q_k^2 \ge 1`, is found from the diagonal, and its row
+    :math:`4 q_k q`, divided by its norm, gives ``q`` with no cancellation. The result is a
+    unit quaternion even for a matrix that is orthogonal only to ``tol``.
+
+    Of ``q`` and ``-q`` the one with ``w > 0`` is returned; at θ = pi exactly (``w = 0``) the
+    one whose first non-zero component is positive.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+    tol : float, optional
+        Largest accepted :math:`\lVert R^T R - I \rVert_F`, default ``1e-6``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        Unit quaternions ``[w, x, y, z]``.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not a (batch of) rotation matrix: see
+        :func:`slamcourse.rotation.check_rotation_matrix`.
+    """
+    R = as_rotation_matrix(R, "R", tol)
+    return blockwise(_matrix_to_quat_rows, [(R, 2)], (4,))
+
+
+def euler_zyx_to_quat(yaw, pitch, roll):
+    r"""Unit quaternion of intrinsic Z-Y-X Euler angles, :math:`q = q_z(\psi)\, q_y(\theta)\,
+    q_x(\phi)`, the counterpart of :math:`R = R_z(\psi) R_y(\theta) R_x(\phi)`.
+
+    With the elementary quaternions :math:`q_z(\psi) = [\cos\tfrac{\psi}{2}, 0, 0,
+    \sin\tfrac{\psi}{2}]`, :math:`q_y(\theta) = [\cos\tfrac{\theta}{2}, 0, \sin\tfrac{\theta}{2},
+    0]`, :math:`q_x(\phi) = [\cos\tfrac{\phi}{2}, \sin\tfrac{\phi}{2}, 0, 0]` and
+    :math:`c_\psi = \cos\tfrac{\psi}{2}`, :math:`s_\psi = \sin\tfrac{\psi}{2}` etc., the product
+    written out is
+
+    .. math::
+        q = \begin{bmatrix}
+            c_\psi c_\theta c_\phi + s_\psi s_\theta s_\phi \\
+            c_\psi c_\theta s_\phi - s_\psi s_\theta c_\phi \\
+            c_\psi s_\theta c_\phi + s_\psi c_\theta s_\phi \\
+            s_\psi c_\theta c_\phi - c_\psi s_\theta s_\phi
+        \end{bmatrix}.
+
+    Parameters
+    ----------
+    yaw, pitch, roll : array_like
+        Angles in radians (any real values); they broadcast together.
+
+    Returns
+    -------
+    numpy.ndarray, shape ``broadcast(yaw, pitch, roll).shape + (4,)``
+        Unit quaternions (not flipped to ``w >= 0``).
+
+    Raises
+    ------
+    ValueError
+        If an angle is not finite or the shapes do not broadcast.
+    """
+    yaw, pitch, roll = as_array(yaw, "yaw"), as_array(pitch, "pitch"), as_array(roll, "roll")
+    return blockwise(_euler_zyx_to_quat_rows, [(yaw, 0), (pitch, 0), (roll, 0)], (4,))
+
+
+def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
+    r"""Intrinsic Z-Y-X Euler angles (yaw, pitch, roll) of quaternions.
+
+    The angles are those of :func:`slamcourse.matrix_to_euler_zyx` applied to
+    ``quat_to_matrix(q)``: one consistent extraction for both, with the same ranges and the
+    same gimbal-lock handling (roll = 0 and a :class:`slamcourse.GimbalLockWarning` at
+    pitch = ±90°). Any non-zero scale of ``q`` gives the same angles.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Non-zero quaternions ``[w, x, y, z]``.
+    lock_tol : float, optional
+        Gimbal-lock threshold on :math:`\cos\theta`, default ``1e-15`` (see
+        :func:`slamcourse.matrix_to_euler_zyx`).
+
+    Returns
+    -------
+    yaw : numpy.ndarray, shape (...)
+        In (-pi, pi].
+    pitch : numpy.ndarray, shape (...)
+        In [-pi/2, pi/2].
+    roll : numpy.ndarray, shape (...)
+        In (-pi, pi]; 0 at the lock.
+
+    Raises
+    ------
+    ValueError
+        On a wrong shape, non-finite values, a zero quaternion or a non-positive ``lock_tol``.
+
+    Warns
+    -----
+    GimbalLockWarning
+        If any quaternion is at the lock.
+    """
+    return matrix_to_euler_zyx(quat_to_matrix(q), lock_tol=lock_tol)
+
+
+def quat_slerp(q0, q1, t):
+    r"""Spherical linear interpolation from ``q0`` (t = 0) to ``q1`` (t = 1) on the shorter arc.
+
+    .. math:: \operatorname{slerp}(q_0, q_1, t) = q_0 \left(q_0^{-1} q_1\right)^t
+              = q_0 \exp\!\left(t \log(q_0^{-1} q_1)\right)
+
+    is the rotation that turns at constant angular speed about the fixed axis of the relative
+    rotation :math:`q_0^{-1} q_1`. Its power is taken through the rotation vector (angle in
+    [0, pi]): :math:`(q_0^{-1} q_1)^t` is the quaternion of ``t`` times the rotation vector of
+    :math:`q_0^{-1} q_1`. The angle in [0, pi] is what selects the shorter arc, the same as
+    replacing ``q1`` by ``-q1`` when :math:`q_0 \cdot q_1 < 0`; and unlike the textbook
+    :math:`(\sin((1-t)\Omega) q_0 + \sin(t\Omega) q_1) / \sin\Omega` nothing divides by a
+    vanishing :math:`\sin\Omega` when ``q0`` and ``q1`` are (almost) equal.
+
+    ``t`` outside [0, 1] extrapolates along the same great circle (the rotation continues at
+    the same angular speed).
+
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (..., 4)
+        Non-zero quaternions; each is normalised first.
+    t : array_like, shape (...)
+        Interpolation parameters. ``t`` is a scalar per quaternion pair: its shape broadcasts
+        with the leading axes of ``q0`` and ``q1``. So one pair with ``t`` of shape (M,) gives
+        (M, 4), N pairs with ``t`` of shape (N,) give one result per pair, and N pairs with
+        ``t[:, None]`` of shape (M, 1) give (M, N, 4), every ``t`` for every pair.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        Unit quaternions; ``q0 / |q0|`` at t = 0 and, at t = 1, ``q1 / |q1|`` or its negative
+        (whichever is on the side of ``q0``; the same rotation).
+
+    Raises
+    ------
+    ValueError
+        On wrong shapes, non-finite values or a zero quaternion.
+    """
+    q0, _ = _as_quat(q0, "q0")
+    q1, _ = _as_quat(q1, "q1")
+    t = as_array(t, "t")
+    return blockwise(_slerp_rows, [(q0, 1), (q1, 1), (t, 0)], (4,))

@@ -1,0 +1,268 @@
+r"""Rotation matrices (旋转矩阵): elementary rotations, the test for SO(3), the projection onto it.
+
+A rotation matrix is a real 3 x 3 matrix with
+
+.. math:: R^T R = I \quad\text{and}\quad \det R = +1,
+
+the special orthogonal group SO(3) (特殊正交群). :func:`as_rotation_matrix` is the one place where
+every function of slamcourse that takes a rotation matrix checks these two properties; it measures
+how far a matrix is from orthogonal with the Frobenius norm :math:`\lVert R^T R - I \rVert_F`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._blocks import blockwise
+from ._validation import as_array, check_positive
+
+#: Default largest accepted :math:`\lVert R^T R - I \rVert_F`. A matrix built in float64 is
+#: orthogonal to about 1e-15; 1e-6 also accepts matrices printed with 7 significant digits.
+ROTATION_TOL = 1e-6
+
+
+def _elementary_rotation(angle, axis: int) -> np.ndarray:
+    """Rotation by ``angle`` about coordinate axis ``axis`` (0, 1, 2 for x, y, z).
+
+    With ``(i, j, k)`` the cyclic order starting at ``axis``, the matrix is the identity on
+    ``e_i`` and the 2D rotation ``[[c, -s], [s, c]]`` on the ``(e_j, e_k)`` plane.
+    """
+    angle = as_array(angle, "a")
+    c, s = np.cos(angle), np.sin(angle)
+    i, j, k = axis, (axis + 1) % 3, (axis + 2) % 3
+    R = np.zeros(angle.shape + (3, 3))
+    R[..., i, i] = 1.0
+    R[..., j, j], R[..., j, k] = c, -s
+    R[..., k, j], R[..., k, k] = s, c
+    return R
+
+
+def rotx(a):
+    r"""Rotation by angle ``a`` (radians) about the x axis.
+
+    .. math:: R_x(a) = \begin{bmatrix} 1 & 0 & 0 \\ 0 & \cos a & -\sin a \\
+              0 & \sin a & \cos a \end{bmatrix}
+
+    Parameters
+    ----------
+    a : array_like
+        One angle or an array of them.
+
+    Returns
+    -------
+    numpy.ndarray, shape ``a.shape + (3, 3)``
+    """
+    return _elementary_rotation(a, 0)
+
+
+def roty(a):
+    r"""Rotation by angle ``a`` (radians) about the y axis.
+
+    .. math:: R_y(a) = \begin{bmatrix} \cos a & 0 & \sin a \\ 0 & 1 & 0 \\
+              -\sin a & 0 & \cos a \end{bmatrix}
+
+    Parameters
+    ----------
+    a : array_like
+        One angle or an array of them.
+
+    Returns
+    -------
+    numpy.ndarray, shape ``a.shape + (3, 3)``
+    """
+    return _elementary_rotation(a, 1)
+
+
+def rotz(a):
+    r"""Rotation by angle ``a`` (radians) about the z axis.
+
+    .. math:: R_z(a) = \begin{bmatrix} \cos a & -\sin a & 0 \\ \sin a & \cos a & 0 \\
+              0 & 0 & 1 \end{bmatrix}
+
+    Parameters
+    ----------
+    a : array_like
+        One angle or an array of them.
+
+    Returns
+    -------
+    numpy.ndarray, shape ``a.shape + (3, 3)``
+    """
+    return _elementary_rotation(a, 2)
+
+
+def _orthogonality_and_det_rows(R):
+    r"""Kernel: :math:`\lVert R^T R - I \rVert_F` and :math:`\det R` of each row of ``R`` (n, 3, 3).
+
+    With columns :math:`c_0, c_1, c_2` the Gram matrix :math:`R^T R` has entries
+    :math:`c_i \cdot c_j`; the determinant is the triple product :math:`c_0 \cdot (c_1 \times c_2)`.
+    """
+    c0, c1, c2 = R[:, :, 0], R[:, :, 1], R[:, :, 2]
+
+    def dot(a, b):
+        return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
+
+    e00, e11, e22 = dot(c0, c0) - 1.0, dot(c1, c1) - 1.0, dot(c2, c2) - 1.0
+    e01, e02, e12 = dot(c0, c1), dot(c0, c2), dot(c1, c2)
+    off_diagonal = e01 * e01 + e02 * e02 + e12 * e12
+    residual = np.sqrt(e00 * e00 + e11 * e11 + e22 * e22 + 2.0 * off_diagonal)
+    cross = np.stack(
+        [
+            c1[:, 1] * c2[:, 2] - c1[:, 2] * c2[:, 1],
+            c1[:, 2] * c2[:, 0] - c1[:, 0] * c2[:, 2],
+            c1[:, 0] * c2[:, 1] - c1[:, 1] * c2[:, 0],
+        ],
+        axis=1,
+    )
+    return residual, dot(c0, cross)
+
+
+def _index_text(batch_index: tuple[int, ...]) -> str:
+    """Say which matrix of a batch is meant ("" for a single matrix)."""
+    return f" at index {tuple(int(i) for i in batch_index)}" if batch_index else ""
+
+
+def _rotation_failure(R: np.ndarray, tol: float) -> str | None:
+    """The reason the worst matrix of ``R`` is not a rotation within ``tol``, or None if all are."""
+    residual, det = blockwise(_orthogonality_and_det_rows, [(R, 2)], [(), ()])
+    residual, det = np.asarray(residual), np.asarray(det)
+    if residual.size == 0:
+        return None
+    worst = np.unravel_index(np.argmax(residual), residual.shape)
+    if residual[worst] > tol:
+        return (
+            f"expected a rotation matrix (R^T R = I), got ||R^T R - I||_F = {residual[worst]:.3g}"
+            f" > tol = {tol:g}{_index_text(worst)} (det = {det[worst]:.6g})"
+        )
+    flipped = np.unravel_index(np.argmin(det), det.shape)
+    if det[flipped] < 0:
+        return (
+            f"expected a rotation matrix (det R = +1), got det R = {det[flipped]:.6g}: "
+            f"a reflection{_index_text(flipped)}"
+        )
+    return None
+
+
+def as_rotation_matrix(R, name: str = "R", tol: float = ROTATION_TOL) -> np.ndarray:
+    r"""Return ``R`` as a float64 array of rotation matrices, or raise a ``ValueError``.
+
+    This is the validation every function taking a rotation matrix goes through. It checks, in
+    this order: the shape ``(..., 3, 3)``; that all values are finite; orthogonality,
+    :math:`\lVert R^T R - I \rVert_F \le` ``tol`` (Frobenius norm, for every matrix of a batch);
+    and :math:`\det R > 0`, which for an orthogonal matrix means :math:`\det R = +1` (an
+    orthogonal matrix with :math:`\det R = -1` is a reflection, not a rotation).
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        One matrix or a batch of them.
+    name : str, optional
+        The argument's name, used in the error messages.
+    tol : float, optional
+        Largest accepted :math:`\lVert R^T R - I \rVert_F`, default ``1e-6``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 3)
+        ``R`` as float64 (the input itself when it already is a float64 array; it is never
+        modified).
+
+    Raises
+    ------
+    ValueError
+        Naming ``name``, the failed property and by how much: the shape, the first non-finite
+        value, the largest :math:`\lVert R^T R - I \rVert_F` of the batch, or the determinant
+        of a reflection, with the index of the matrix in a batch.
+    """
+    R = as_array(R, name, (3, 3))
+    tol = check_positive(tol, "tol")
+    failure = _rotation_failure(R, tol)
+    if failure is not None:
+        raise ValueError(f"{name}: {failure}")
+    return R
+
+
+def check_rotation_matrix(R, tol: float = ROTATION_TOL) -> np.ndarray:
+    r"""Return ``R`` if it is a rotation matrix (or a batch of them), else raise ``ValueError``.
+
+    A rotation matrix satisfies :math:`R^T R = I` and :math:`\det R = +1`. Orthogonality is
+    measured with the Frobenius norm :math:`\lVert R^T R - I \rVert_F`.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        One matrix or a batch of them.
+    tol : float, optional
+        Largest accepted :math:`\lVert R^T R - I \rVert_F`, default ``1e-6``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 3)
+        ``R`` as a float64 array.
+
+    Raises
+    ------
+    ValueError
+        Saying which property fails and by how much: wrong shape, non-finite values,
+        :math:`\lVert R^T R - I \rVert_F >` ``tol`` (the worst matrix of a batch, with its
+        index), or :math:`\det R = -1` (a reflection).
+    """
+    return as_rotation_matrix(R, "R", tol)
+
+
+def is_rotation_matrix(R, tol: float = ROTATION_TOL):
+    r"""Whether each matrix is a rotation: :math:`\lVert R^T R - I \rVert_F \le` ``tol`` and
+    :math:`\det R > 0`.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        One matrix or a batch of them; they must be finite.
+    tol : float, optional
+        Largest accepted :math:`\lVert R^T R - I \rVert_F` (Frobenius norm), default ``1e-6``.
+
+    Returns
+    -------
+    numpy.bool_ or numpy.ndarray of bool, shape ``R.shape[:-2]``
+        One answer per matrix.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` does not have shape (..., 3, 3) or holds NaN or inf (those are not a question
+        of being a rotation but of bad input).
+    """
+    R = as_array(R, "R", (3, 3))
+    tol = check_positive(tol, "tol")
+    residual, det = blockwise(_orthogonality_and_det_rows, [(R, 2)], [(), ()])
+    return (residual <= tol) & (det > 0)
+
+
+def project_to_rotation(M):
+    r"""The rotation matrix nearest to ``M`` in the Frobenius norm (the polar factor of ``M``).
+
+    With the singular value decomposition :math:`M = U \Sigma V^T`,
+
+    .. math:: R = U \,\mathrm{diag}(1, 1, d)\, V^T, \qquad d = \det(U V^T) = \pm 1,
+
+    which maximises :math:`\mathrm{tr}(R^T M)` over SO(3). The sign ``d`` keeps
+    :math:`\det R = +1`: when ``M`` is closer to a reflection, the direction of the smallest
+    singular value is flipped. Use it to clean up a matrix that drifted from orthogonal (for
+    example after many products, or read from a file with few digits).
+
+    Parameters
+    ----------
+    M : array_like, shape (..., 3, 3)
+        Any finite real matrices.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 3)
+        Rotation matrices. A rotation comes back unchanged to rounding. If ``M`` has rank 1 or
+        0 the nearest rotation is not unique and one of them is returned.
+    """
+    M = as_array(M, "M", (3, 3))
+    U, _, Vt = np.linalg.svd(M)
+    d = np.sign(np.linalg.det(U) * np.linalg.det(Vt))
+    U[..., :, 2] *= d[..., None]
+    return U @ Vt

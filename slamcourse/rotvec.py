@@ -1,0 +1,295 @@
+r"""Rotation vectors (旋转向量) and axis-angle (角轴) to and from rotation matrices (Rodrigues).
+
+A rotation by angle :math:`\theta` about the unit axis :math:`n` is the rotation vector
+:math:`v = \theta n`, and its matrix is Rodrigues' formula (罗德里格斯公式)
+
+.. math:: R = \cos\theta\, I + (1 - \cos\theta)\, n n^T + \sin\theta\, n^\wedge .
+
+Back from the matrix: :math:`\operatorname{tr} R = 1 + 2\cos\theta` and
+:math:`(R - R^T)^\vee = 2 \sin\theta\, n`. The textbook :math:`\theta = \arccos((\operatorname{tr}
+R - 1) / 2)` loses half the digits near 0 and pi; here the angle is the ``atan2`` of both, and near
+pi, where the skew part vanishes, the axis comes from the symmetric part
+:math:`(R + R^T)/2 - \cos\theta\, I = (1 - \cos\theta)\, n n^T`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._blocks import blockwise
+from ._validation import as_array
+from .rotation import ROTATION_TOL, as_rotation_matrix
+
+#: Below this half angle (radians) ``sin(θ/2) / (θ/2)`` is taken from its Taylor series
+#: ``1 - (θ/2)²/6``; the first omitted term, ``(θ/2)⁴/120``, is below 1e-18 there, far under
+#: the rounding of the terms kept. It also covers θ = 0 and θ² underflowing to 0.
+TAYLOR_THRESHOLD = 1e-4
+
+#: Longest accepted rotation vector: θ² must not overflow (at this size an angle in float64 has
+#: no digits left modulo 2π anyway).
+MAX_ROTVEC_NORM = 1e150
+
+#: The axis is taken from the symmetric part when ``cos θ`` is below this (θ > 2π/3): there the
+#: skew part ``2 sin θ n`` is too small to give the axis direction to full precision.
+SYMMETRIC_PART_COS = -0.5
+
+#: The axis returned for the angle 0, where every axis describes the identity.
+DEFAULT_AXIS = np.array([1.0, 0.0, 0.0])
+
+
+def _rodrigues_rows(cos_t, b, a, u):
+    r"""Kernel core: :math:`R = \cos\theta\, I + b\, u u^T + a\, u^\wedge` for rows ``u`` (n, 3).
+
+    With ``u = n`` (unit axis), ``b = 1 - cos θ`` and ``a = sin θ`` this is Rodrigues' formula
+    itself; with ``u = v = θ n``, ``b = (1 - cos θ) / θ²`` and ``a = sin θ / θ`` it is the same
+    matrix written in the rotation vector. Each entry is computed straight into the output.
+    """
+    x, y, z = u[:, 0], u[:, 1], u[:, 2]
+    bx, by, bz = b * x, b * y, b * z
+    ax, ay, az = a * x, a * y, a * z
+    bxy, bxz, byz = bx * y, bx * z, by * z
+    R = np.empty((len(x), 3, 3))
+    np.add(cos_t, bx * x, out=R[:, 0, 0])
+    np.subtract(bxy, az, out=R[:, 0, 1])
+    np.add(bxz, ay, out=R[:, 0, 2])
+    np.add(bxy, az, out=R[:, 1, 0])
+    np.add(cos_t, by * y, out=R[:, 1, 1])
+    np.subtract(byz, ax, out=R[:, 1, 2])
+    np.subtract(bxz, ay, out=R[:, 2, 0])
+    np.add(byz, ax, out=R[:, 2, 1])
+    np.add(cos_t, bz * z, out=R[:, 2, 2])
+    return R
+
+
+def _rotvec_to_matrix_rows(v):
+    r"""Kernel: Rodrigues' formula in the rotation vector, :math:`R = \cos\theta\, I +
+    \tfrac{1 - \cos\theta}{\theta^2}\, v v^T + \tfrac{\sin\theta}{\theta}\, v^\wedge`.
+
+    In the half angle :math:`h = \theta / 2`, with :math:`\sigma = \sin h / h`:
+    :math:`\sin\theta / \theta = \sigma \cos h`, :math:`(1 - \cos\theta)/\theta^2 =
+    2\sin^2 h / \theta^2 = \sigma^2 / 2` and :math:`\cos\theta = 1 - 2 \sin^2 h`.
+    """
+    h = 0.5 * np.sqrt(v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1] + v[:, 2] * v[:, 2])
+    sin_h, cos_h = np.sin(h), np.cos(h)
+    small = h < TAYLOR_THRESHOLD
+    sigma = np.where(small, 1.0 - h * h / 6.0, sin_h / np.where(small, 1.0, h))
+    return _rodrigues_rows(1.0 - 2.0 * sin_h * sin_h, 0.5 * sigma * sigma, sigma * cos_h, v)
+
+
+def _unit_and_norm(x):
+    """Rows ``x`` (n, 3) as unit vectors and their lengths; a zero row gives (0, 0).
+
+    Each row is first divided by its largest component, so that the squares in the norm
+    neither overflow nor underflow, however long or short the vector.
+    """
+    largest = np.maximum(np.maximum(np.abs(x[:, 0]), np.abs(x[:, 1])), np.abs(x[:, 2]))
+    u = x / np.where(largest == 0.0, 1.0, largest)[:, None]
+    length = np.sqrt(u[:, 0] * u[:, 0] + u[:, 1] * u[:, 1] + u[:, 2] * u[:, 2])
+    return u / np.maximum(length, 1.0)[:, None], largest * length  # length >= 1 unless u = 0
+
+
+def _axis_angle_to_matrix_rows(axis, angle):
+    """Kernel: Rodrigues' formula with the axis normalised (a zero axis gives the identity)."""
+    n, _ = _unit_and_norm(axis)
+    sin_h = np.sin(0.5 * angle)
+    one_minus_cos = 2.0 * sin_h * sin_h  # 1 - cos θ = 2 sin²(θ/2), no cancellation near θ = 0
+    return _rodrigues_rows(1.0 - one_minus_cos, one_minus_cos, np.sin(angle), n)
+
+
+def _axis_from_symmetric_part(R, cos_t, w):
+    r"""Unit axis from :math:`S = (R + R^T)/2 - \cos\theta\, I = (1 - \cos\theta)\, n n^T`.
+
+    The column of ``S`` with the largest diagonal entry is the best-conditioned multiple of
+    ``n``. Its sign is chosen so that ``n`` points along the skew part ``w = 2 sin θ n``; when
+    ``w`` is exactly zero (θ = pi exactly, ``R`` symmetric) the first non-zero component of
+    ``n`` is made positive.
+    """
+    S = 0.5 * (R + R.transpose(0, 2, 1))
+    diagonal = np.arange(3)
+    S[:, diagonal, diagonal] -= cos_t[:, None]
+    pivot = np.argmax(S[:, diagonal, diagonal], axis=1)
+    col = np.take_along_axis(S, pivot[:, None, None], axis=2)[:, :, 0]
+    toward_w = col[:, 0] * w[:, 0] + col[:, 1] * w[:, 1] + col[:, 2] * w[:, 2]
+    first_nonzero = np.take_along_axis(col, np.argmax(col != 0.0, axis=1)[:, None], axis=1)[:, 0]
+    sign = np.copysign(1.0, np.where(toward_w != 0.0, toward_w, first_nonzero))
+    length = np.sqrt(col[:, 0] * col[:, 0] + col[:, 1] * col[:, 1] + col[:, 2] * col[:, 2])
+    return col * (sign / np.where(length > 0.0, length, 1.0))[:, None]  # 0 only far from pi
+
+
+def _matrix_to_axis_angle_rows(R):
+    r"""Kernel: unit axis and angle in [0, pi] of rotation matrices ``R`` (n, 3, 3).
+
+    :math:`\theta = \operatorname{atan2}(\lVert w \rVert, \operatorname{tr} R - 1)` with
+    :math:`w = (R - R^T)^\vee = 2\sin\theta\, n`, accurate to rounding at every angle; the axis
+    is :math:`w / \lVert w \rVert` for :math:`\cos\theta \ge -1/2` and the symmetric part's
+    beyond.
+    """
+    w = np.stack([R[:, 2, 1] - R[:, 1, 2], R[:, 0, 2] - R[:, 2, 0], R[:, 1, 0] - R[:, 0, 1]], 1)
+    axis_from_skew, two_sin = _unit_and_norm(w)
+    two_cos = R[:, 0, 0] + R[:, 1, 1] + R[:, 2, 2] - 1.0
+    angle = np.arctan2(two_sin, two_cos)
+    axis_from_skew = np.where(two_sin[:, None] > 0.0, axis_from_skew, DEFAULT_AXIS)
+    near_pi = two_cos < 2.0 * SYMMETRIC_PART_COS
+    axis = np.where(
+        near_pi[:, None], _axis_from_symmetric_part(R, 0.5 * two_cos, w), axis_from_skew
+    )
+    return axis, angle
+
+
+def _matrix_to_rotvec_rows(R):
+    """Kernel: the rotation vector ``θ n`` from the axis and angle."""
+    axis, angle = _matrix_to_axis_angle_rows(R)
+    return axis * angle[:, None]
+
+
+def rotvec_to_matrix(v):
+    r"""Rotation matrix of a rotation vector ``v = θ n`` (Rodrigues' formula).
+
+    .. math::
+        R = \cos\theta\, I + (1 - \cos\theta)\, n n^T + \sin\theta\, n^\wedge
+          = \cos\theta\, I + b(\theta)\, v v^T + a(\theta)\, v^\wedge,
+
+    with :math:`\theta = \lVert v \rVert`, :math:`a = \sin\theta / \theta` and
+    :math:`b = (1 - \cos\theta)/\theta^2 = 2\sin^2(\theta/2)/\theta^2` (the half-angle form has
+    no cancellation at small θ). Written in ``v`` rather than ``n`` the formula needs no axis:
+    both coefficients are smooth at θ = 0. With :math:`\sigma = \sin(\theta/2) / (\theta/2)`
+    they are :math:`a = \sigma \cos(\theta/2)` and :math:`b = \sigma^2 / 2`, and below
+    ``TAYLOR_THRESHOLD`` = 1e-4 rad (half angle) :math:`\sigma = 1 - (\theta/2)^2 / 6` from its
+    Taylor series, so ``v = 0`` gives the identity exactly and tiny vectors are accurate to
+    rounding.
+
+    Parameters
+    ----------
+    v : array_like, shape (..., 3)
+        Rotation vectors (radians); any length up to ``MAX_ROTVEC_NORM`` = 1e150, including 0
+        and beyond pi.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 3)
+        Rotation matrices.
+
+    Raises
+    ------
+    ValueError
+        If ``v`` does not have shape (..., 3), is not finite, or has a component beyond
+        ``MAX_ROTVEC_NORM``.
+    """
+    v = as_array(v, "v", (3,))
+    largest = np.abs(v).max(initial=0.0)
+    if largest > MAX_ROTVEC_NORM:
+        raise ValueError(f"v: expected components below {MAX_ROTVEC_NORM:g} rad, got {largest:g}")
+    return blockwise(_rotvec_to_matrix_rows, [(v, 1)], (3, 3))
+
+
+def axis_angle_to_matrix(axis, angle):
+    r"""Rotation matrix of the rotation by ``angle`` about ``axis`` (Rodrigues' formula).
+
+    .. math:: R = \cos\theta\, I + (1 - \cos\theta)\, n n^T + \sin\theta\, n^\wedge,
+              \qquad n = \text{axis} / \lVert\text{axis}\rVert,
+
+    with :math:`1 - \cos\theta` computed as :math:`2\sin^2(\theta/2)`.
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+        Rotation axes. They need not be unit vectors: each is normalised. A zero axis is
+        accepted only with the angle 0 (every axis gives the identity there).
+    angle : array_like, shape (...)
+        Angles in radians, any real value (negative turns the other way). ``axis`` and
+        ``angle`` broadcast over their leading axes.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 3)
+        Rotation matrices.
+
+    Raises
+    ------
+    ValueError
+        On wrong shapes, non-finite values, or a zero axis with a non-zero angle.
+    """
+    axis = as_array(axis, "axis", (3,))
+    angle = as_array(angle, "angle")
+    zero_axis = ~np.any(axis != 0.0, axis=-1)
+    bad = zero_axis & (angle != 0.0)
+    if np.any(bad):
+        index = tuple(int(i) for i in np.argwhere(bad)[0])
+        where = f" (first at index {index})" if index else ""
+        raise ValueError(
+            f"axis: expected a non-zero axis for a non-zero angle, got a zero axis with angle "
+            f"{np.broadcast_to(angle, bad.shape)[index]:g}{where}"
+        )
+    return blockwise(_axis_angle_to_matrix_rows, [(axis, 1), (angle, 0)], (3, 3))
+
+
+def matrix_to_axis_angle(R, tol: float = ROTATION_TOL):
+    r"""Unit axis and angle of rotation matrices: the inverse of :func:`axis_angle_to_matrix`.
+
+    .. math::
+        w = (R - R^T)^\vee = 2\sin\theta\, n, \qquad
+        \theta = \operatorname{atan2}\!\left(\tfrac{1}{2}\lVert w \rVert,\;
+                 \tfrac{1}{2}(\operatorname{tr} R - 1)\right) \in [0, \pi].
+
+    The ``atan2`` form is accurate to rounding at every angle, unlike
+    :math:`\arccos((\operatorname{tr} R - 1)/2)`, which loses half the digits near 0 and pi.
+    The axis is :math:`w / \lVert w \rVert` while :math:`\cos\theta \ge -1/2`; nearer pi it is
+    the largest column of the symmetric part
+    :math:`(R + R^T)/2 - \cos\theta\, I = (1 - \cos\theta)\, n n^T`, normalised, with the sign
+    of ``w``.
+
+    Edge cases: at θ = 0 the axis is the default ``[1, 0, 0]``; at θ = pi exactly (``R``
+    symmetric, ``w = 0``) ``n`` and ``-n`` are the same rotation and the axis is chosen with its
+    first non-zero component positive.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+    tol : float, optional
+        Largest accepted :math:`\lVert R^T R - I \rVert_F`, default ``1e-6``.
+
+    Returns
+    -------
+    axis : numpy.ndarray, shape (..., 3)
+        Unit axes.
+    angle : numpy.ndarray, shape (...)
+        Angles in [0, pi].
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not a (batch of) rotation matrix: see
+        :func:`slamcourse.rotation.check_rotation_matrix`.
+    """
+    R = as_rotation_matrix(R, "R", tol)
+    return blockwise(_matrix_to_axis_angle_rows, [(R, 2)], [(3,), ()])
+
+
+def matrix_to_rotvec(R, tol: float = ROTATION_TOL):
+    r"""Rotation vector :math:`v = \theta n` of rotation matrices, angle θ in [0, pi].
+
+    The axis and angle are those of :func:`matrix_to_axis_angle` (``atan2`` for the angle, the
+    symmetric part near pi); ``v = 0`` for the identity, and at θ = pi exactly the first
+    non-zero component of ``v`` is positive.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+    tol : float, optional
+        Largest accepted :math:`\lVert R^T R - I \rVert_F`, default ``1e-6``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3)
+        Rotation vectors with :math:`\lVert v \rVert \le \pi`.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not a (batch of) rotation matrix: see
+        :func:`slamcourse.rotation.check_rotation_matrix`.
+    """
+    R = as_rotation_matrix(R, "R", tol)
+    return blockwise(_matrix_to_rotvec_rows, [(R, 2)], (3,))

@@ -1,0 +1,182 @@
+r"""Rigid transforms, SE(3) (特殊欧氏群), as 4 x 4 matrices; homogeneous coordinates (齐次坐标).
+
+A transform matrix (变换矩阵) packs a rotation ``R`` and a translation ``t``:
+
+.. math::
+    T = \begin{bmatrix} R & t \\ 0^T & 1 \end{bmatrix}, \qquad
+    T \begin{bmatrix} a \\ 1 \end{bmatrix} = \begin{bmatrix} R a + t \\ 1 \end{bmatrix}.
+
+``T_12`` maps frame-2 coordinates to frame 1, and ``T_13 = T_12 @ T_23``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import as_array
+from .rotation import ROTATION_TOL, as_rotation_matrix
+
+_BOTTOM_ROW = np.array([0.0, 0.0, 0.0, 1.0])
+
+
+def _as_transform(T, tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """Validate ``T`` as SE(3) matrices and return its rotation and translation blocks (views)."""
+    T = as_array(T, "T", (4, 4))
+    bottom_error = np.abs(T[..., 3, :] - _BOTTOM_ROW)
+    if np.any(bottom_error > tol):
+        index = np.unravel_index(np.argmax(bottom_error.max(axis=-1)), T.shape[:-2])
+        at = f" at index {tuple(int(i) for i in index)}" if index else ""
+        raise ValueError(
+            f"T: expected bottom row [0, 0, 0, 1], got {T[index][3].tolist()}{at}"
+        )
+    return as_rotation_matrix(T[..., :3, :3], "T[..., :3, :3]", tol), T[..., :3, 3]
+
+
+def make_transform(R, t, tol: float = ROTATION_TOL):
+    r"""The transform matrix :math:`T = \begin{bmatrix} R & t \\ 0^T & 1 \end{bmatrix}`.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices (validated as in
+        :func:`slamcourse.rotation.check_rotation_matrix`).
+    t : array_like, shape (..., 3)
+        Translations; broadcast with ``R`` over the leading axes.
+    tol : float, optional
+        Largest accepted :math:`\lVert R^T R - I \rVert_F`, default ``1e-6``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4, 4)
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not a rotation matrix, ``t`` is not (..., 3), a value is not finite, or the
+        batch shapes do not broadcast.
+    """
+    R = as_rotation_matrix(R, "R", tol)
+    t = as_array(t, "t", (3,))
+    T = np.zeros(np.broadcast_shapes(R.shape[:-2], t.shape[:-1]) + (4, 4))
+    T[..., :3, :3] = R
+    T[..., :3, 3] = t
+    T[..., 3, 3] = 1.0
+    return T
+
+
+def transform_inverse(T, tol: float = ROTATION_TOL):
+    r"""Inverse of SE(3) matrices, from the blocks, never a general matrix inverse.
+
+    .. math:: T^{-1} = \begin{bmatrix} R^T & -R^T t \\ 0^T & 1 \end{bmatrix},
+
+    so ``transform_inverse(T_12)`` is ``T_21`` and ``t_21 = -R_12^T t_12``.
+
+    Parameters
+    ----------
+    T : array_like, shape (..., 4, 4)
+        Transform matrices: bottom row ``[0, 0, 0, 1]`` within ``tol``, top-left block a
+        rotation.
+    tol : float, optional
+        Largest accepted deviation of the bottom row (per entry) and of
+        :math:`\lVert R^T R - I \rVert_F`, default ``1e-6``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4, 4)
+        With bottom row exactly ``[0, 0, 0, 1]``.
+
+    Raises
+    ------
+    ValueError
+        If ``T`` has the wrong shape, is not finite, or is not in SE(3).
+    """
+    R, t = _as_transform(T, tol)
+    Rt = np.swapaxes(R, -1, -2)
+    T_inv = np.zeros(R.shape[:-2] + (4, 4))
+    T_inv[..., :3, :3] = Rt
+    T_inv[..., :3, 3] = -np.einsum("...ij,...j->...i", Rt, t)
+    T_inv[..., 3, 3] = 1.0
+    return T_inv
+
+
+def transform_points(T, p, tol: float = ROTATION_TOL):
+    r"""Apply transforms to points: :math:`p' = R p + t`.
+
+    The same as ``from_homogeneous(T @ to_homogeneous(p))`` without forming the 4-vectors.
+
+    Parameters
+    ----------
+    T : array_like, shape (..., 4, 4)
+        Transform matrices (validated as SE(3), see :func:`transform_inverse`).
+    p : array_like, shape (..., 3)
+        Points; ``T`` and ``p`` broadcast over the leading axes (one transform for many points,
+        one point for many transforms, or pairs).
+    tol : float, optional
+        As in :func:`transform_inverse`, default ``1e-6``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        If ``T`` is not in SE(3), ``p`` is not (..., 3), a value is not finite, or the batch
+        shapes do not broadcast.
+    """
+    R, t = _as_transform(T, tol)
+    p = as_array(p, "p", (3,))
+    return np.einsum("...ij,...j->...i", R, p) + t
+
+
+def to_homogeneous(p):
+    r"""Homogeneous coordinates :math:`\tilde p = [p; 1]` of 3D points.
+
+    Parameters
+    ----------
+    p : array_like, shape (..., 3)
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        The last coordinate is 1.
+    """
+    p = as_array(p, "p", (3,))
+    ph = np.ones(p.shape[:-1] + (4,))
+    ph[..., :3] = p
+    return ph
+
+
+def from_homogeneous(ph):
+    r"""3D points from homogeneous coordinates: :math:`[x, y, z, w] \mapsto [x, y, z] / w`.
+
+    Homogeneous coordinates are defined up to scale, :math:`k \tilde p \sim \tilde p`, so any
+    non-zero ``w`` is accepted.
+
+    Parameters
+    ----------
+    ph : array_like, shape (..., 4)
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        If ``ph`` is not (..., 4) or not finite, if ``w = 0`` (a point at infinity, a direction,
+        has no 3D point), or if the division overflows.
+    """
+    ph = as_array(ph, "ph", (4,))
+    w = ph[..., 3]
+    if np.any(w == 0.0):
+        index = tuple(int(i) for i in np.argwhere(w == 0.0)[0])
+        at = f" (first at index {index})" if index else ""
+        raise ValueError(
+            f"ph: expected a non-zero last coordinate, got w = 0, a point at infinity{at}"
+        )
+    with np.errstate(over="ignore"):
+        p = ph[..., :3] / w[..., None]
+    if not np.all(np.isfinite(p)):
+        raise ValueError("ph: expected |xyz / w| within the float64 range, got an overflow")
+    return p

@@ -1,0 +1,95 @@
+"""Student work is never lost (start, build) and the static site is complete (site)."""
+
+import re
+import subprocess
+import sys
+from html.parser import HTMLParser
+from pathlib import Path
+
+import nbformat
+
+from slamcourse import build, site, start
+
+NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
+
+
+def _fake_course(root: Path) -> Path:
+    """A two-notebook course: solutions with one exercise each, student versions, data."""
+    (root / "solutions").mkdir(parents=True)
+    (root / "data").mkdir()
+    (root / "data" / "points.txt").write_text("1 2 3\n")
+    for name in ("00_start_here", "01_first"):
+        nb = nbformat.v4.new_notebook()
+        nb.cells = [nbformat.v4.new_markdown_cell(f"# {name}\n\n[next](01_first.ipynb)"),
+                    nbformat.v4.new_code_cell("### BEGIN SOLUTION\nanswer = 42\n### END SOLUTION")]
+        nbformat.write(nb, root / "solutions" / f"{name}.ipynb")
+        nbformat.write(build.student_version(nb), root / f"{name}.ipynb")
+    return root
+
+
+def test_start_copies_notebooks_and_data_then_never_overwrites(tmp_path):
+    course = _fake_course(tmp_path / "course")
+    work = tmp_path / "work"
+    first = start.start(work, root=course)
+    assert sorted(p.name for p in first.copied) == ["00_start_here.ipynb", "01_first.ipynb",
+                                                    "points.txt"]
+    mine = work / "01_first.ipynb"
+    mine.write_text(mine.read_text().replace("answer = ...", "answer = 41"))
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_markdown_cell("# new")]
+    nbformat.write(nb, course / "02_new.ipynb")          # the course was updated
+    second = start.start(work, root=course)
+    assert [p.name for p in second.copied] == ["02_new.ipynb"]
+    assert len(second.skipped) == 3
+    assert "answer = 41" in mine.read_text()
+
+
+def test_start_command_says_what_it_skipped(tmp_path):
+    run = [sys.executable, "-m", "slamcourse", "start", str(tmp_path)]
+    subprocess.run(run, check=True, capture_output=True)
+    out = subprocess.run(run, check=True, capture_output=True, text=True).stdout
+    assert "skipped" in out and "00_start_here.ipynb" in out and "0 copied" in out
+
+
+def test_build_leaves_an_edited_student_notebook_alone_unless_forced(tmp_path):
+    course = _fake_course(tmp_path / "course")
+    student = course / "01_first.ipynb"
+    student.write_text(student.read_text().replace("answer = ...", "answer = 41"))
+    report = build.build(root=course, only=["01"], jobs=1)
+    assert report.ok, report.failed
+    assert [line.split(":")[0] for line in report.left_alone] == [str(student)]
+    assert "answer = 41" in student.read_text()
+    executed = nbformat.read(course / "solutions" / "01_first.ipynb", 4)
+    assert [c.execution_count for c in executed.cells if c.cell_type == "code"] == [1]
+    forced = build.build(root=course, only=["01"], force=True, jobs=1)
+    assert not forced.left_alone
+    assert "answer = ...  # your answer here" in student.read_text()
+
+
+class _Links(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.hrefs = []
+
+    def handle_starttag(self, tag, attrs):
+        self.hrefs += [v for k, v in attrs if tag == "a" and k == "href" and v]
+
+
+def test_site_has_every_page_and_every_internal_link_resolves(tmp_path):
+    pages = site.build_site(tmp_path)
+    names = {p.name for p in pages}
+    expected = {f"{p.stem}.html" for p in NOTEBOOKS.glob("[0-9][0-9]_*.ipynb")} | {"index.html"}
+    assert names == expected
+    for page in pages:
+        text = page.read_text(encoding="utf-8")
+        parser = _Links()
+        parser.feed(text)
+        for href in parser.hrefs:
+            if re.match(r"^(https?:|mailto:|#|data:)", href):
+                continue
+            target = (page.parent / href.split("#")[0]).resolve()
+            assert target.is_file(), f"{page.name}: broken link {href}"
+        if page.name != "index.html":
+            assert "mathjax" in text.lower(), f"{page.name} does not load MathJax"
+    index = (tmp_path / "index.html").read_text()
+    assert index.index("00_start_here.html") < index.index("01_points_vectors_frames.html")
