@@ -156,35 +156,32 @@ def _quat_to_matrix_rows(q):
     return R
 
 
+def _norm_and_direction(v):
+    """Row-wise :math:`|v|` and :math:`v / |v|` of (n, 3) arrays (0 and 0 for ``v = 0``).
+
+    ``v`` is first divided by its largest component, so that the squares in the norm neither
+    overflow nor underflow: tiny vectors (a rotation by 1e-300 rad) keep their direction.
+    """
+    largest = np.maximum(np.maximum(np.abs(v[:, 0]), np.abs(v[:, 1])), np.abs(v[:, 2]))
+    u = v / np.where(largest > 0.0, largest, 1.0)[:, None]
+    norm_u = np.sqrt(_dot(u, u))  # in [1, sqrt(3)] unless v = 0
+    return largest * norm_u, u / np.maximum(norm_u, 1.0)[:, None]
+
+
 def _quat_to_axis_angle_rows(q):
     r"""Kernel: unit axis and angle in [0, pi]: :math:`\theta = 2 \operatorname{atan2}(|v|, w)`
     after flipping to ``w >= 0``, :math:`n = v / |v|` (``DEFAULT_AXIS`` when ``v = 0``)."""
     q = _first_component_positive(q)
-    w, v = q[:, 0], q[:, 1:]
-    norm_v = np.sqrt(_dot(v, v))
-    angle = 2.0 * np.arctan2(norm_v, w)
-    has_axis = norm_v > 0.0
-    axis = np.where(has_axis[:, None], v / np.where(has_axis, norm_v, 1.0)[:, None], DEFAULT_AXIS)
+    norm_v, n = _norm_and_direction(q[:, 1:])
+    angle = 2.0 * np.arctan2(norm_v, q[:, 0])
+    axis = np.where((norm_v > 0.0)[:, None], n, DEFAULT_AXIS)
     return axis, angle
 
 
 def _quat_to_rotvec_rows(q):
-    r"""Kernel: :math:`\theta n = \frac{\theta}{|v|} v` with
-    :math:`\theta = 2 \operatorname{atan2}(|v|, w)` after flipping to ``w >= 0``.
-
-    The ratio :math:`\theta / |v|` has no cancellation: ``atan2`` is accurate to rounding for
-    tiny and large arguments alike, and both are computed from the same :math:`|v|`. When
-    :math:`|v|` is 0 (or its square underflows) the ratio is its limit :math:`2 / w`.
-    """
-    q = _first_component_positive(q)
-    w, v = q[:, 0], q[:, 1:]
-    norm_v = np.sqrt(_dot(v, v))
-    angle = 2.0 * np.arctan2(norm_v, w)
-    has_axis = norm_v > 0.0  # else w > 0, as q is not zero
-    ratio = np.where(
-        has_axis, angle / np.where(has_axis, norm_v, 1.0), 2.0 / np.where(has_axis, 1.0, w)
-    )
-    return ratio[:, None] * v
+    r"""Kernel: :math:`\theta n` from :func:`_quat_to_axis_angle_rows` (0 at θ = 0)."""
+    axis, angle = _quat_to_axis_angle_rows(q)
+    return angle[:, None] * axis
 
 
 def _rotvec_to_quat_rows(v):
@@ -202,14 +199,9 @@ def _rotvec_to_quat_rows(v):
 
 
 def _axis_angle_to_quat_rows(axis, angle):
-    r"""Kernel: :math:`q = [\cos(\theta/2),\; n \sin(\theta/2)]` with ``n = axis / |axis|``.
-
-    The axis is first divided by its largest component, so that the squares in its norm
-    neither overflow nor underflow; a zero axis (allowed with the angle 0) gives ``n = 0``.
-    """
-    largest = np.abs(axis).max(axis=1, keepdims=True)
-    u = axis / np.where(largest == 0.0, 1.0, largest)
-    n = u / np.maximum(np.sqrt(_dot(u, u)), 1.0)[:, None]  # |u| >= 1 unless u = 0
+    r"""Kernel: :math:`q = [\cos(\theta/2),\; n \sin(\theta/2)]` with ``n = axis / |axis|``
+    (a zero axis, allowed with the angle 0, gives ``n = 0``)."""
+    _, n = _norm_and_direction(axis)
     out = np.empty((axis.shape[0], 4))
     out[:, 0] = np.cos(0.5 * angle)
     out[:, 1:] = n * np.sin(0.5 * angle)[:, None]
@@ -485,7 +477,8 @@ def quat_to_axis_angle(q):
     after replacing ``q`` by ``-q`` where ``w < 0`` (the same rotation), so θ is in [0, pi].
     The slides' :math:`\theta = 2 \arccos w` needs a unit quaternion and loses half the digits
     near θ = 0 (where :math:`w \approx 1`); ``atan2`` is accurate everywhere and, being a ratio,
-    works for any non-zero scale of ``q``.
+    works for any non-zero scale of ``q``. :math:`|v|` is computed with ``v`` divided by its
+    largest component first, so even a rotation by 1e-300 rad keeps its axis and angle.
 
     Edge cases: at θ = 0 (``v = 0``) the axis is ``DEFAULT_AXIS`` = ``[1, 0, 0]``; at θ = pi
     exactly (``w = 0``), where ``n`` and ``-n`` are the same rotation, the axis has its first
@@ -545,14 +538,15 @@ def quat_to_rotvec(q):
 
     With ``q`` replaced by ``-q`` where ``w < 0`` (the same rotation),
 
-    .. math:: \theta n = \frac{2 \operatorname{atan2}(|v|, w)}{|v|}\, v .
+    .. math:: \theta n = 2 \operatorname{atan2}(|v|, w)\, \frac{v}{|v|},
 
-    The ratio :math:`\theta / |v|` is computed as it stands: ``atan2`` keeps full relative
-    precision for tiny angles and near pi (``w`` near 0), so the result is accurate to rounding
-    at every angle, with no series needed; at ``v = 0`` the ratio takes its limit ``2 / w`` and
-    the result is 0. Any non-zero scale of ``q`` gives the same result (the formula is a ratio),
-    so ``q`` need not be normalised. At θ = pi exactly the vector has its first non-zero
-    component positive; ``q`` and ``-q`` give the same vector.
+    the angle and axis of :func:`quat_to_axis_angle`. ``atan2`` keeps full relative precision
+    for tiny angles and near pi (``w`` near 0), and :math:`|v|` is taken with ``v`` scaled by
+    its largest component (no underflow), so the result is accurate to rounding at every angle
+    with no series needed; ``v = 0`` gives 0. Any non-zero scale of ``q`` gives the same result
+    (``atan2`` and ``v / |v|`` are ratios), so ``q`` need not be normalised. At θ = pi exactly
+    the vector has its first non-zero component positive; ``q`` and ``-q`` give the same
+    vector.
 
     Parameters
     ----------

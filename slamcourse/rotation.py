@@ -247,8 +247,10 @@ def project_to_rotation(M):
 
     which maximises :math:`\mathrm{tr}(R^T M)` over SO(3). The sign ``d`` keeps
     :math:`\det R = +1`: when ``M`` is closer to a reflection, the direction of the smallest
-    singular value is flipped. Use it to clean up a matrix that drifted from orthogonal (for
-    example after many products, or read from a file with few digits).
+    singular value is flipped. The factors from LAPACK are orthogonal only to a few 1e-15, so
+    one Newton-Schulz (Björck) step :math:`R \leftarrow R - \tfrac{1}{2} R (R^T R - I)`
+    polishes the result to rounding. Use it to clean up a matrix that drifted from orthogonal
+    (for example after many products, or read from a file with few digits).
 
     Parameters
     ----------
@@ -265,4 +267,5 @@ def project_to_rotation(M):
     U, _, Vt = np.linalg.svd(M)
     d = np.sign(np.linalg.det(U) * np.linalg.det(Vt))
     U[..., :, 2] *= d[..., None]
-    return U @ Vt
+    R = U @ Vt
+    return R - 0.5 * R @ (np.swapaxes(R, -1, -2) @ R - np.eye(3))

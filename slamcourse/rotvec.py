@@ -5,6 +5,16 @@ A rotation by angle :math:`\theta` about the unit axis :math:`n` is the rotation
 
 .. math:: R = \cos\theta\, I + (1 - \cos\theta)\, n n^T + \sin\theta\, n^\wedge .
 
+It is evaluated in the half angle: with :math:`w = \cos(\theta/2)` and
+:math:`u = \sin(\theta/2)\, n`, the double-angle identities :math:`\cos\theta = w^2 - |u|^2`,
+:math:`1 - \cos\theta = 2 \sin^2(\theta/2)` and :math:`\sin\theta = 2 \sin(\theta/2)\cos(\theta/2)`
+turn it into
+
+.. math:: R = (w^2 - |u|^2)\, I + 2\, u u^T + 2 w\, u^\wedge ,
+
+which has no cancellation near θ = 0 and is a rotation for any rounded ``(w, u)`` once divided
+by :math:`w^2 + |u|^2` (= 1): the produced matrices are orthogonal to rounding.
+
 Back from the matrix: :math:`\operatorname{tr} R = 1 + 2\cos\theta` and
 :math:`(R - R^T)^\vee = 2 \sin\theta\, n`. The textbook :math:`\theta = \arccos((\operatorname{tr}
 R - 1) / 2)` loses half the digits near 0 and pi; here the angle is the ``atan2`` of both, and near
@@ -20,13 +30,13 @@ from ._blocks import blockwise
 from ._validation import as_array
 from .rotation import ROTATION_TOL, as_rotation_matrix
 
-#: Below this half angle (radians) ``sin(θ/2) / (θ/2)`` is taken from its Taylor series
+#: Below this half angle θ/2 (radians) ``sin(θ/2) / (θ/2)`` is taken from its Taylor series
 #: ``1 - (θ/2)²/6``; the first omitted term, ``(θ/2)⁴/120``, is below 1e-18 there, far under
 #: the rounding of the terms kept. It also covers θ = 0 and θ² underflowing to 0.
 TAYLOR_THRESHOLD = 1e-4
 
-#: Longest accepted rotation vector: θ² must not overflow (at this size an angle in float64 has
-#: no digits left modulo 2π anyway).
+#: Largest accepted component of a rotation vector: θ² must not overflow (at this size an angle
+#: in float64 has no digits left modulo 2π anyway).
 MAX_ROTVEC_NORM = 1e150
 
 #: The axis is taken from the symmetric part when ``cos θ`` is below this (θ > 2π/3): there the
@@ -37,43 +47,41 @@ SYMMETRIC_PART_COS = -0.5
 DEFAULT_AXIS = np.array([1.0, 0.0, 0.0])
 
 
-def _rodrigues_rows(cos_t, b, a, u):
-    r"""Kernel core: :math:`R = \cos\theta\, I + b\, u u^T + a\, u^\wedge` for rows ``u`` (n, 3).
+def _half_angle_to_matrix_rows(w, u):
+    r"""Kernel core: Rodrigues' formula from :math:`w = \cos(\theta/2)`, :math:`u = \sin(\theta/2)
+    n` (rows ``w`` (n,), ``u`` (n, 3)), normalised by :math:`w^2 + |u|^2`:
 
-    With ``u = n`` (unit axis), ``b = 1 - cos θ`` and ``a = sin θ`` this is Rodrigues' formula
-    itself; with ``u = v = θ n``, ``b = (1 - cos θ) / θ²`` and ``a = sin θ / θ`` it is the same
-    matrix written in the rotation vector. Each entry is computed straight into the output.
+    .. math:: R = \big((w^2 - |u|^2)\, I + 2\, u u^T + 2 w\, u^\wedge\big) / (w^2 + |u|^2).
+
+    With :math:`k = 2 / (w^2 + |u|^2)` the off-diagonal entries are :math:`k (u_i u_j \mp w u_l)`
+    and the diagonal ones :math:`k (w^2 + u_i^2) - 1 = 1 - k (|u|^2 - u_i^2)`; of these two equal
+    forms the one with the smaller product is used, which keeps every entry within about one
+    rounding of an exact rotation.
     """
     x, y, z = u[:, 0], u[:, 1], u[:, 2]
-    bx, by, bz = b * x, b * y, b * z
-    ax, ay, az = a * x, a * y, a * z
-    bxy, bxz, byz = bx * y, bx * z, by * z
-    R = np.empty((len(x), 3, 3))
-    np.add(cos_t, bx * x, out=R[:, 0, 0])
-    np.subtract(bxy, az, out=R[:, 0, 1])
-    np.add(bxz, ay, out=R[:, 0, 2])
-    np.add(bxy, az, out=R[:, 1, 0])
-    np.add(cos_t, by * y, out=R[:, 1, 1])
-    np.subtract(byz, ax, out=R[:, 1, 2])
-    np.subtract(bxz, ay, out=R[:, 2, 0])
-    np.add(byz, ax, out=R[:, 2, 1])
-    np.add(cos_t, bz * z, out=R[:, 2, 2])
+    ww, xx, yy, zz = w * w, x * x, y * y, z * z
+    k = 2.0 / (ww + xx + yy + zz)
+    R = np.empty((len(w), 3, 3))
+    for i, (ui2, others) in enumerate([(xx, yy + zz), (yy, xx + zz), (zz, xx + yy)]):
+        near, far = k * (ww + ui2), k * others
+        R[:, i, i] = np.where(near < far, near - 1.0, 1.0 - far)
+    kx, ky, kz = k * x, k * y, k * z
+    kxy, kxz, kyz = kx * y, kx * z, ky * z
+    kwx, kwy, kwz = kx * w, ky * w, kz * w
+    R[:, 0, 1], R[:, 1, 0] = kxy - kwz, kxy + kwz
+    R[:, 0, 2], R[:, 2, 0] = kxz + kwy, kxz - kwy
+    R[:, 1, 2], R[:, 2, 1] = kyz - kwx, kyz + kwx
     return R
 
 
 def _rotvec_to_matrix_rows(v):
-    r"""Kernel: Rodrigues' formula in the rotation vector, :math:`R = \cos\theta\, I +
-    \tfrac{1 - \cos\theta}{\theta^2}\, v v^T + \tfrac{\sin\theta}{\theta}\, v^\wedge`.
-
-    In the half angle :math:`h = \theta / 2`, with :math:`\sigma = \sin h / h`:
-    :math:`\sin\theta / \theta = \sigma \cos h`, :math:`(1 - \cos\theta)/\theta^2 =
-    2\sin^2 h / \theta^2 = \sigma^2 / 2` and :math:`\cos\theta = 1 - 2 \sin^2 h`.
-    """
+    r"""Kernel: Rodrigues' formula of rotation vectors ``v`` (n, 3), with
+    :math:`u = \sin(\theta/2)\, n = \tfrac{1}{2} \sigma v`, :math:`\sigma = \sin(\theta/2) /
+    (\theta/2)` (its Taylor series below ``TAYLOR_THRESHOLD``), so no axis is needed."""
     h = 0.5 * np.sqrt(v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1] + v[:, 2] * v[:, 2])
-    sin_h, cos_h = np.sin(h), np.cos(h)
     small = h < TAYLOR_THRESHOLD
-    sigma = np.where(small, 1.0 - h * h / 6.0, sin_h / np.where(small, 1.0, h))
-    return _rodrigues_rows(1.0 - 2.0 * sin_h * sin_h, 0.5 * sigma * sigma, sigma * cos_h, v)
+    sigma = np.where(small, 1.0 - h * h / 6.0, np.sin(h) / np.where(small, 1.0, h))
+    return _half_angle_to_matrix_rows(np.cos(h), (0.5 * sigma)[:, None] * v)
 
 
 def _unit_and_norm(x):
@@ -91,9 +99,8 @@ def _unit_and_norm(x):
 def _axis_angle_to_matrix_rows(axis, angle):
     """Kernel: Rodrigues' formula with the axis normalised (a zero axis gives the identity)."""
     n, _ = _unit_and_norm(axis)
-    sin_h = np.sin(0.5 * angle)
-    one_minus_cos = 2.0 * sin_h * sin_h  # 1 - cos θ = 2 sin²(θ/2), no cancellation near θ = 0
-    return _rodrigues_rows(1.0 - one_minus_cos, one_minus_cos, np.sin(angle), n)
+    h = 0.5 * angle
+    return _half_angle_to_matrix_rows(np.cos(h), np.sin(h)[:, None] * n)
 
 
 def _axis_from_symmetric_part(R, cos_t, w):
@@ -147,16 +154,15 @@ def rotvec_to_matrix(v):
 
     .. math::
         R = \cos\theta\, I + (1 - \cos\theta)\, n n^T + \sin\theta\, n^\wedge
-          = \cos\theta\, I + b(\theta)\, v v^T + a(\theta)\, v^\wedge,
+          = (w^2 - |u|^2)\, I + 2\, u u^T + 2 w\, u^\wedge,
 
-    with :math:`\theta = \lVert v \rVert`, :math:`a = \sin\theta / \theta` and
-    :math:`b = (1 - \cos\theta)/\theta^2 = 2\sin^2(\theta/2)/\theta^2` (the half-angle form has
-    no cancellation at small θ). Written in ``v`` rather than ``n`` the formula needs no axis:
-    both coefficients are smooth at θ = 0. With :math:`\sigma = \sin(\theta/2) / (\theta/2)`
-    they are :math:`a = \sigma \cos(\theta/2)` and :math:`b = \sigma^2 / 2`, and below
-    ``TAYLOR_THRESHOLD`` = 1e-4 rad (half angle) :math:`\sigma = 1 - (\theta/2)^2 / 6` from its
-    Taylor series, so ``v = 0`` gives the identity exactly and tiny vectors are accurate to
-    rounding.
+    with :math:`\theta = \lVert v \rVert`, :math:`w = \cos(\theta/2)` and
+    :math:`u = \sin(\theta/2)\, n = \tfrac{1}{2}\sigma v`, :math:`\sigma = \sin(\theta/2) /
+    (\theta/2)` (the half-angle form, see the module docstring). Written in ``v`` the formula
+    needs no axis and is smooth at θ = 0: below ``TAYLOR_THRESHOLD`` = 1e-4 rad (half angle)
+    :math:`\sigma = 1 - (\theta/2)^2 / 6` from its Taylor series, so ``v = 0`` gives the identity
+    exactly and tiny vectors are accurate to rounding. The result is divided by
+    :math:`w^2 + |u|^2`, so it is orthogonal to rounding.
 
     Parameters
     ----------
@@ -188,7 +194,8 @@ def axis_angle_to_matrix(axis, angle):
     .. math:: R = \cos\theta\, I + (1 - \cos\theta)\, n n^T + \sin\theta\, n^\wedge,
               \qquad n = \text{axis} / \lVert\text{axis}\rVert,
 
-    with :math:`1 - \cos\theta` computed as :math:`2\sin^2(\theta/2)`.
+    evaluated in the half angle as in :func:`rotvec_to_matrix`, with
+    :math:`u = \sin(\theta/2)\, n`.
 
     Parameters
     ----------

@@ -18,6 +18,7 @@ reorder, and they do it at this border.
 
 from __future__ import annotations
 
+import math
 import os
 from collections.abc import Sequence
 
@@ -75,7 +76,7 @@ def _parse_line(fields: list[str], where: str) -> list[float]:
             raise ValueError(
                 f"{where}: column {column} ({label}): expected a number, got {text!r}"
             ) from None
-        if not np.isfinite(value):
+        if not math.isfinite(value):
             raise ValueError(
                 f"{where}: column {column} ({label}): expected a finite number, got {text!r}"
             )
@@ -83,23 +84,42 @@ def _parse_line(fields: list[str], where: str) -> list[float]:
     return values
 
 
-def _read_rows(path) -> tuple[np.ndarray, list[int]]:
-    """The numbers of every data line of a TUM file as an (N, 8) array, and their line numbers."""
-    rows, line_numbers = [], []
+def _read_rows(path, quat_tol: float) -> np.ndarray:
+    """The numbers of every pose line of a TUM file as an (N, 8) array, checked line by line.
+
+    The lines are checked in file order, so the error names the first bad line.
+    """
+    name = os.fspath(path)
+    rows: list[list[float]] = []
+    previous = None  # (line number, timestamp) of the last pose line
     # utf-8-sig drops a byte-order mark; undecodable bytes become U+FFFD, so that they are
     # harmless in a comment and reported with their line number in a number.
     with open(path, encoding="utf-8-sig", errors="replace") as file:
         for number, line in enumerate(file, start=1):
             fields = line.split("#", 1)[0].split()
-            if fields:
-                rows.append(_parse_line(fields, f"{os.fspath(path)}, line {number}"))
-                line_numbers.append(number)
+            if not fields:
+                continue
+            where = f"{name}, line {number}"
+            row = _parse_line(fields, where)
+            if previous is not None and row[0] <= previous[1]:
+                raise ValueError(
+                    f"{where}: expected a timestamp greater than {previous[1]!r} "
+                    f"(line {previous[0]}), got {row[0]!r}: timestamps must increase strictly"
+                )
+            norm = math.hypot(*row[4:])
+            if abs(norm - 1.0) > quat_tol:
+                raise ValueError(
+                    f"{where}: expected a unit quaternion (qx qy qz qw) within "
+                    f"quat_tol = {quat_tol:g}, got norm {norm:.6g}"
+                )
+            rows.append(row)
+            previous = number, row[0]
     if not rows:
         raise ValueError(
-            f"{os.fspath(path)}: expected at least one pose line "
-            f"({' '.join(TUM_COLUMNS)}), got none (the file is empty or all comments)"
+            f"{name}: expected at least one pose line ({' '.join(TUM_COLUMNS)}), "
+            "got none (the file is empty or all comments)"
         )
-    return np.array(rows), line_numbers
+    return np.array(rows)
 
 
 def read_tum(path, *, quat_tol: float = 1e-2) -> tuple[np.ndarray, np.ndarray]:
@@ -108,8 +128,8 @@ def read_tum(path, *, quat_tol: float = 1e-2) -> tuple[np.ndarray, np.ndarray]:
     Each non-blank line that is not a comment holds ``timestamp tx ty tz qx qy qz qw``,
     separated by any whitespace; anything after a ``#`` is a comment. Numbers are anything
     Python's ``float`` reads (``1.5``, ``-2e-3``, ``1.5E+02``, ...). The quaternion is read
-    **scalar last** and turned into slamcourse's scalar-first ``[qw, qx, qy, qz]`` here, then
-    normalised and converted to ``R``; each line becomes
+    **scalar last** and turned into slamcourse's scalar-first ``[qw, qx, qy, qz]`` here; each
+    line becomes (``quat_to_matrix`` gives the rotation of the normalised quaternion)
 
     .. math::
         T_{\text{world,body}} = \begin{bmatrix} R(q / \|q\|) & t \\ 0^T & 1 \end{bmatrix}.
@@ -144,33 +164,10 @@ def read_tum(path, *, quat_tol: float = 1e-2) -> tuple[np.ndarray, np.ndarray]:
         at one instant make interpolation and the association of poses by time ambiguous), or
         a file without any pose line (empty, or only comments and blank lines).
     """
-    quat_tol = check_positive(quat_tol, "quat_tol")
-    rows, line_numbers = _read_rows(path)
-    name = os.fspath(path)
-
-    timestamps = rows[:, 0]
-    steps = np.diff(timestamps)
-    if np.any(steps <= 0):
-        i = int(np.argmax(steps <= 0)) + 1
-        raise ValueError(
-            f"{name}, line {line_numbers[i]}: expected a timestamp greater than "
-            f"{float(timestamps[i - 1])!r} (line {line_numbers[i - 1]}), "
-            f"got {float(timestamps[i])!r}: "
-            "timestamps must increase strictly"
-        )
-
+    rows = _read_rows(path, check_positive(quat_tol, "quat_tol"))
     q_wxyz = rows[:, [7, 4, 5, 6]]  # file order qx qy qz qw -> slamcourse order w x y z
-    norms = np.linalg.norm(q_wxyz, axis=1)
-    off_unit = np.abs(norms - 1.0)
-    if np.any(off_unit > quat_tol):
-        i = int(np.argmax(off_unit > quat_tol))
-        raise ValueError(
-            f"{name}, line {line_numbers[i]}: expected a unit quaternion (qx qy qz qw) within "
-            f"quat_tol = {quat_tol:g}, got norm {norms[i]:.6g}"
-        )
-
-    rotations = quat_to_matrix(q_wxyz / norms[:, None])
-    return timestamps, make_transform(rotations, rows[:, 1:4])
+    # quat_to_matrix gives the rotation of q / |q|: this is where "normalised silently" happens.
+    return rows[:, 0], make_transform(quat_to_matrix(q_wxyz), rows[:, 1:4])
 
 
 # ---------------------------------------------------------------------------------------------

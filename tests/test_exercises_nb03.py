@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from slamcourse import symbolic as sym
 import slamcourse.exercises.nb03  # noqa: F401 (registers the checks)
+from slamcourse import symbolic as sym
 from slamcourse.exercises import run_check
 
 
@@ -79,7 +79,8 @@ def test_rodrigues_degrees():
 def test_rodrigues_axis_not_normalised():
     def rodrigues(axis, angle):
         n = axis
-        return np.cos(angle) * np.eye(3) + (1 - np.cos(angle)) * np.outer(n, n) + np.sin(angle) * hat(n)
+        return (np.cos(angle) * np.eye(3) + (1 - np.cos(angle)) * np.outer(n, n)
+                + np.sin(angle) * hat(n))
 
     assert_diagnosis("03.1", rodrigues, "is not a unit vector", "normalise")
 

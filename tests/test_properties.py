@@ -23,6 +23,9 @@ Tolerances (all absolute unless said otherwise)
   squaring), measured within 2.8e-15 of mpmath over 3000 rotations incl. theta near 0 and pi.
 * ``SIGN_TOL = 4e-15``: ``quat_to_matrix(q)`` and ``quat_to_matrix(-q)`` are each within 2e-15
   of the one exact matrix.
+* Slerp: 1e-12 against the geodesic ``R0 exp(t log(R0^T R1))`` and scipy's ``Slerp``; the issue
+  promises no slerp accuracy, and the ``1/sin(Omega)`` weights of the formula amplify rounding
+  for nearly equal endpoints. A wrong arc or parametrisation is off by O(t (1 - t)).
 * Batch against per-item results: 4 ulp (``4 eps`` relative and absolute), since numpy may pick
   a different inner loop for a strided batch column than for one item.
 """
@@ -179,10 +182,10 @@ def rotation_defects(R):
     return float(worst_gram), float(worst_det)
 
 
-def assert_rotation(R):
+def assert_rotation(R, context=""):
     gram, det = rotation_defects(R)
-    assert gram <= ORTHO_TOL, f"max |R R^T - I| = {gram:.3g} > {ORTHO_TOL}"
-    assert det <= ORTHO_TOL, f"|det R - 1| = {det:.3g} > {ORTHO_TOL}"
+    assert gram <= ORTHO_TOL, f"{context}: max |R R^T - I| = {gram:.3g} > {ORTHO_TOL}"
+    assert det <= ORTHO_TOL, f"{context}: |det R - 1| = {det:.3g} > {ORTHO_TOL}"
 
 
 def euler_quiet(fn, x):
@@ -403,8 +406,9 @@ PRODUCERS = {
 @given(data=st.data())
 def test_produced_matrices_are_rotations(name, data):
     strategy, produce = PRODUCERS[name]
-    R = produce(*data.draw(strategy))
-    assert_rotation(R)
+    args = data.draw(strategy)
+    R = produce(*args)
+    assert_rotation(R, f"{name}(*{[np.asarray(a).tolist() for a in args]})")
     assert np.all(sc.is_rotation_matrix(R))
 
 

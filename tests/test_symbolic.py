@@ -324,9 +324,7 @@ def test_rodrigues_matches_the_core(rng):
         np.testing.assert_allclose(
             sc.axis_angle_to_matrix(axis, angle), ref, rtol=0, atol=MATRIX_ATOL
         )
-        np.testing.assert_allclose(
-            sc.rotvec_to_matrix(angle * axis), ref, rtol=0, atol=MATRIX_ATOL
-        )
+        np.testing.assert_allclose(sc.rotvec_to_matrix(angle * axis), ref, rtol=0, atol=MATRIX_ATOL)
 
 
 def test_euler_zyx_matches_the_core(rng):

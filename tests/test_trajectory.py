@@ -143,6 +143,21 @@ def test_each_kind_of_bad_line_is_named_with_file_and_line(tmp_path, text, line,
         read_tum(path)
 
 
+def test_the_first_bad_line_is_reported(tmp_path):
+    path = write_text(tmp_path, GOOD + "2 0 0 0 0 0 0 3\n1 0 0 0 0 0 0 1\n2 0 0\n")
+    with pytest.raises(ValueError, match=f"^{re.escape(str(path))}, line 2: .*unit quaternion"):
+        read_tum(path)
+
+
+def test_undecodable_bytes_are_harmless_in_comments_and_named_in_numbers(tmp_path):
+    path = tmp_path / "latin1.txt"
+    path.write_bytes(b"# caf\xe9\n1 0 0 0 0 0 0 1\n2 0 0 0 0 0 0 1\xb0\n")
+    with pytest.raises(ValueError, match=f"^{re.escape(str(path))}, line 3: column 8 \\(qw\\)"):
+        read_tum(path)
+    path.write_bytes(b"# caf\xe9\n1 0 0 0 0 0 0 1\n")
+    assert read_tum(path)[0].shape == (1,)
+
+
 @pytest.mark.parametrize("text", ["", "\n\n", "# only\n# comments\n\n   \n"])
 def test_a_file_without_poses_is_an_error(tmp_path, text):
     path = write_text(tmp_path, text, name="empty.txt")

@@ -192,8 +192,8 @@ def _angle_result(value, where: str) -> float:
 
 @exercise("01.3", kind="implement",
           todo="write angle_between(a, b), returning the angle in radians, in [0, pi]",
-          verified="the angle to 1e-9 relative (of theta and of pi - theta) for 7 pairs, incl. "
-                   "parallel, antiparallel and nearly parallel vectors of any length",
+          verified="the angle within 1e-12 rad near 0 and pi (1e-9 relative elsewhere) for 7 "
+                   "pairs, incl. parallel, antiparallel and nearly parallel vectors of any length",
           hint="theta = atan2(|a x b|, a . b) is accurate for every angle")
 def check_angle_between(answer):
     f = student_function(answer, "angle_between")
@@ -201,7 +201,7 @@ def check_angle_between(answer):
         a, b = np.array(a), np.array(b)
         expected = reference_angle(a, b)
         near_0_or_pi = min(expected, math.pi - expected)
-        tol = 1e-9 * max(near_0_or_pi, 1e-3)  # relative to theta, or to pi - theta near pi
+        tol = 1e-9 * max(near_0_or_pi, 1e-3)  # 1e-12 rad near 0 and pi, else 1e-9 relative
         where = f"for {what}"
         got = _angle_result(call(f, a, b), where)
         if abs(got - expected) <= tol:

@@ -299,10 +299,11 @@ def _check_eigenvector(answer):
 _PREDICT_ANSWERS = ("c", "b")
 _PREDICT_DIAGNOSES = (
     {
-        "a": "(1) it is worse than 8 digits: cos(1e-8) = 1 - 5e-17 rounds to exactly 1.0 in float64 "
-             "(the spacing of floats just below 1 is 1.1e-16), so the angle is lost entirely",
-        "b": "(1) the true angle is 1e-8, but arccos never sees it: (tr R - 1)/2 rounds to exactly "
-             "1.0, and arccos(1.0) = 0",
+        "a": "(1) it is worse than 8 digits: cos(1e-8) = 1 - 5e-17 rounds to exactly 1.0 in "
+             "float64 (the spacing of floats just below 1 is 1.1e-16), so the angle is lost "
+             "entirely",
+        "b": "(1) the true angle is 1e-8, but arccos never sees it: (tr R - 1)/2 rounds to "
+             "exactly 1.0, and arccos(1.0) = 0",
         "d": "(1) arccos gives NaN only for arguments beyond ±1; here (tr R - 1)/2 is exactly 1.0",
     },
     {

@@ -94,23 +94,23 @@ def _check_quat_product(answer):
         got = as_result_array(call(f, qa, qb), (4,), "quat_product(qa, qb)")
         mistakes = [
             Mistake(_swapped_product(qa, qb),
-                    f"{where} you returned q_b q_a: the cross term has the wrong sign "
+                    f"{where}: you returned q_b q_a: the cross term has the wrong sign "
                     "(v_b x v_a instead of v_a x v_b), which is the product in the other order",
                     "the product does not commute: q_a q_b - q_b q_a = [0, 2 v_a x v_b]; "
                     "use np.cross(va, vb)"),
             Mistake(_slide_k_product(qa, qb),
-                    f"{where} only the k component is wrong: it is the slide's misprint "
+                    f"{where}: only the k component is wrong: it is the slide's misprint "
                     "s_a z_b + x_a y_b - y_b x_a + z_a s_b (erratum E2), in which x_a y_b cancels",
                     "the k component is s_a z_b + x_a y_b - y_a x_b + z_a s_b"),
             Mistake(_plus_dot_product(qa, qb),
-                    f"{where} the scalar part has + v_a.v_b: it is s_a s_b - v_a.v_b (i^2 = -1)",
+                    f"{where}: the scalar part has + v_a.v_b: it is s_a s_b - v_a.v_b (i^2 = -1)",
                     "i i = j j = k k = -1 give the minus sign"),
             Mistake(_no_cross_product(qa, qb),
-                    f"{where} the cross term v_a x v_b is missing: your product commutes, the "
+                    f"{where}: the cross term v_a x v_b is missing: your product commutes, the "
                     "Hamilton product does not",
                     "add np.cross(va, vb) to the vector part"),
             Mistake(_scalar_last_product(qa, qb),
-                    f"{where} you read the quaternions as [x, y, z, w] (scalar last): slamcourse "
+                    f"{where}: you read the quaternions as [x, y, z, w] (scalar last): slamcourse "
                     "stores [w, x, y, z]",
                     "s = q[0], v = q[1:]"),
         ]
@@ -243,19 +243,19 @@ def _check_quat_matrices(answer):
         got = np.stack([plus, oplus])
         mistakes = [
             Mistake(expected[::-1],
-                    f"{where} the two matrices are swapped: q^+ multiplies from the left "
+                    f"{where}: the two matrices are swapped: q^+ multiplies from the left "
                     "(q p = q^+ p), q^⊕ from the right (p q = q^⊕ p)",
                     "q^+ has s I + hat(v), q^⊕ has s I - hat(v)"),
             Mistake(expected.transpose(0, 2, 1),
-                    f"{where} you returned the transposes: [[s, v^T], [-v, ...]] are the "
+                    f"{where}: you returned the transposes: [[s, v^T], [-v, ...]] are the "
                     "matrices of the conjugate q*",
                     "the first column of q^+ is q itself: q^+ [1, 0, 0, 0] = q"),
             Mistake(np.stack([expected[0], expected[0]]),
-                    f"{where} q_oplus equals q_plus: in q^⊕ the hat term changes sign, because "
+                    f"{where}: q_oplus equals q_plus: in q^⊕ the hat term changes sign, because "
                     "p q has the cross product v_p x v_q = -v_q x v_p",
                     "q^⊕ = [[s, -v^T], [v, s I - hat(v)]]"),
             Mistake(np.stack([expected[1], expected[1]]),
-                    f"{where} q_plus equals q_oplus: in q^+ the hat term is + hat(v)",
+                    f"{where}: q_plus equals q_oplus: in q^+ the hat term is + hat(v)",
                     "q^+ = [[s, -v^T], [v, s I + hat(v)]]"),
         ]
         diagnose(got, expected, mistakes, where)
@@ -306,20 +306,20 @@ def _check_rotate_point(answer):
         not_unit = _unnormalised_axis(axis, angle, p)
         mistakes = [
             Mistake(_rotated(axis, 2 * angle, p),
-                    f"{where} your point turned by twice the angle: q = [cos θ, n sin θ] "
+                    f"{where}: your point turned by twice the angle: q = [cos θ, n sin θ] "
                     "instead of the half angle",
                     "q = [cos(θ/2), n sin(θ/2)]: p appears twice in q p q^-1, so each takes θ/2"),
             Mistake(_rotated(axis, -angle, p),
-                    f"{where} your point turned the other way: you computed q^-1 p q",
+                    f"{where}: your point turned the other way: you computed q^-1 p q",
                     "p' = q p q^-1"),
             Mistake(not_unit[0],
-                    f"{where} the axis was not normalised: q = [cos θ/2, axis sin θ/2] is then "
+                    f"{where}: the axis was not normalised: q = [cos θ/2, axis sin θ/2] is then "
                     "not a rotation by θ", "divide the axis by its norm first"),
             Mistake(not_unit[1],
-                    f"{where} the axis was not normalised, so q is not a unit quaternion and "
+                    f"{where}: the axis was not normalised, so q is not a unit quaternion and "
                     "q* is not its inverse", "divide the axis by its norm first"),
             Mistake(_rotated(axis, np.deg2rad(angle), p),
-                    f"{where} you converted the angle from degrees: it is already in radians",
+                    f"{where}: you converted the angle from degrees: it is already in radians",
                     "use the angle as it is"),
         ]
         diagnose(got, _rotated(axis, angle, p), mistakes, where)

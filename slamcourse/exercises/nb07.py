@@ -157,9 +157,11 @@ def _check_double_cover(answer):
 
 # --- 07.6: a chain of transforms ------------------------------------------------------------------
 
-#: The robot in the world (T_12), the camera on the robot (T_23), a point in the camera frame.
+#: The robot in the world (T_12, 90° of yaw); the camera on the robot (T_23: 0.2 m ahead, 0.5 m
+#: up, optical axes: z forward along the robot's x, x right, y down); a point 2 m in front of the
+#: camera.
 T_12 = sc.make_transform(sc.rotz(np.pi / 2), [1.0, 2.0, 0.0])
-T_23 = sc.make_transform(sc.rotx(-np.pi / 2), [0.2, 0.0, 0.5])
+T_23 = sc.make_transform(sc.euler_zyx_to_matrix(-np.pi / 2, 0.0, -np.pi / 2), [0.2, 0.0, 0.5])
 P_3 = np.array([0.0, 0.0, 2.0])
 
 

@@ -1,0 +1,478 @@
+r"""Checks of notebook 06, the Eigen practice done in numpy.
+
+- 06.1 (predict) which of four statements change ``A``: views (basic slices, ``.T``) vs copies
+  (fancy indexing); catches "everything is a copy", "everything is a view" and each statement.
+- 06.2 (implement) ``top_left_identity(A)``: a copy of ``A`` whose top-left 3 x 3 block is the
+  identity (book exercise 5); catches changing ``A`` in place, a block written into a temporary
+  copy, 1-based indexing, a 4 x 4 block, only the diagonal set, the whole matrix replaced.
+- 06.3 (implement) ``solve_cholesky(A, b)`` (book exercise 6); catches the missing back
+  substitution, ``L`` instead of ``L^T``, a triangular solve that reads the wrong triangle, and
+  an LU / inverse solve that does not refuse an indefinite matrix.
+- 06.4 (implement) ``point_in_robot2(q1, t1, q2, t2, p1)``: the two-robot problem of the book's
+  §3.6.2; catches quaternions read ``[x, y, z, w]``, no normalisation, inverted poses, the
+  inverse without ``R^T`` on the translation, the world point, the way back (2 -> 1).
+- 06.5 (implement) ``relative_pose(T_wa, T_wb)`` = ``T_ab``; catches ``T_ba``, the product in
+  the wrong order, ``T^T`` for ``T^{-1}`` and the difference of matrices.
+- 06.6 (implement) ``rotation_travelled(poses)``: the summed angle between consecutive
+  orientations; catches the net rotation, differences of absolute angles, summed yaw changes,
+  degrees, and ``arccos`` without clipping.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+import slamcourse as sc
+
+from ._framework import (
+    Mistake,
+    NotAttempted,
+    NotYetRight,
+    as_result_array,
+    call,
+    diagnose,
+    exercise,
+    fmt,
+    is_placeholder,
+    student_function,
+)
+
+# --- 06.1 -------------------------------------------------------------------------------------
+
+#: The four statements of 06.1 (each run on a fresh ``A = np.zeros((4, 4))``) and whether they
+#: change ``A``, with what to say to someone who predicted the opposite.
+VIEW_STATEMENTS = (
+    ("B = A[:2, :2]; B += 1", True,
+     "(1) a basic slice A[:2, :2] is a view: B shares A's memory, so B += 1 writes into A"),
+    ("C = A[[0, 1], :2]; C += 1", False,
+     "(2) indexing with a list, A[[0, 1], :2], is fancy indexing and always makes a copy: "
+     "C += 1 leaves A alone"),
+    ("D = A.T; D[0, 1] = 5", True,
+     "(3) A.T is a view with swapped strides, not a copy: D[0, 1] = 5 sets A[1, 0]"),
+    ("A[[0, 1]][:, :2] = 9", False,
+     "(4) A[[0, 1]] is a copy (fancy indexing), and the assignment fills that temporary copy, "
+     "which is then thrown away: A is unchanged (write A[:2, :2] = 9 or A[np.ix_([0, 1], "
+     "[0, 1])] = 9)"),
+)
+
+
+@exercise("06.1", kind="predict",
+          todo="set changes_A = (True or False for each of the four statements)",
+          verified="basic slices and .T are views that write into A; fancy indexing copies, also "
+                   "on the left of a chained assignment",
+          hint="np.shares_memory(A, B) tells whether B is a view of A")
+def _check_views(answer):
+    if is_placeholder(answer) or (isinstance(answer, tuple | list)
+                                  and any(is_placeholder(a) for a in answer)):
+        raise NotAttempted
+    if not (isinstance(answer, tuple | list) and len(answer) == len(VIEW_STATEMENTS)
+            and all(isinstance(a, bool | np.bool_) for a in answer)):
+        raise NotYetRight(f"expected four booleans, e.g. (True, True, False, True), got "
+                          f"{fmt(answer)}", "changes_A = (True, False, ...), one per statement")
+    expected = tuple(changes for _, changes, _ in VIEW_STATEMENTS)
+    given = tuple(bool(a) for a in answer)
+    if given == expected:
+        return
+    if not any(given):
+        raise NotYetRight("you predicted that no statement changes A: but basic slices "
+                          "(A[:2, :2]) and the transpose A.T are views that share A's memory",
+                          "only fancy indexing (lists or arrays of indices) copies")
+    if all(given):
+        raise NotYetRight("you predicted that every statement changes A: but indexing with a "
+                          "list of indices (fancy indexing) always makes a copy",
+                          "basic slices are views; A[[0, 1]] is a new array")
+    wrong = [why for (_, right, why), g in zip(VIEW_STATEMENTS, given, strict=True) if g != right]
+    raise NotYetRight("; ".join(wrong))
+
+
+# --- 06.2 -------------------------------------------------------------------------------------
+
+
+def _block_cases():
+    """The matrices of 06.2: random 6 x 6 and 100 x 100 (the book's "large matrix"), a 3 x 3
+    (the block is all of it), a 4 x 7 and an integer matrix."""
+    rng = np.random.default_rng(6)
+    return (
+        rng.uniform(-1.0, 1.0, (6, 6)),
+        rng.uniform(-1.0, 1.0, (100, 100)),
+        rng.uniform(-1.0, 1.0, (3, 3)),
+        rng.uniform(-1.0, 1.0, (4, 7)),
+        np.arange(1, 26).reshape(5, 5),
+    )
+
+
+def _with_block(A, rows, cols, block):
+    """A copy of ``A`` with ``A[rows, cols] = block``."""
+    B = np.array(A, dtype=float)
+    B[rows, cols] = block
+    return B
+
+
+def _block_mistakes(A):
+    n, m = A.shape
+    mistakes = [
+        Mistake(np.array(A, dtype=float),
+                "your result is A unchanged: the identity went into a temporary copy (chained "
+                "fancy indexing such as B[[0, 1, 2]][:, [0, 1, 2]] = ..., or a block taken with "
+                ".copy() and then filled)",
+                "assign through one basic slice: B[:3, :3] = np.eye(3)"),
+        Mistake(_with_block(A, range(3), range(3), 1.0),
+                "you set only the diagonal of the block to 1: its off-diagonal entries must be 0",
+                "assign the whole block: B[:3, :3] = np.eye(3)"),
+    ]
+    if n >= 4 and m >= 4:
+        mistakes += [
+            Mistake(_with_block(A, slice(1, 4), slice(1, 4), np.eye(3)),
+                    "you set rows and columns 1 to 3 (counting from 1, as in MATLAB): numpy "
+                    "counts from 0, and the top-left block is rows and columns 0, 1, 2",
+                    "B[:3, :3] = np.eye(3), i.e. B[0:3, 0:3]"),
+            Mistake(_with_block(A, slice(0, 4), slice(0, 4), np.eye(4)),
+                    "you set a 4 x 4 block: A[:4, :4] is rows 0 to 3; the stop index is "
+                    "excluded, so the 3 x 3 block is A[:3, :3]",
+                    "B[:3, :3] = np.eye(3)"),
+            Mistake(np.eye(n, m),
+                    "you returned an identity of the whole size: only the top-left 3 x 3 block "
+                    "changes, the rest of A stays",
+                    "start from B = A.copy()"),
+        ]
+    return mistakes
+
+
+def _changes_its_argument(fn, A) -> bool:
+    """Whether the student's ``fn`` writes into the array it is given (run on a probe copy)."""
+    probe = np.array(A)
+    try:
+        fn(probe)
+    except Exception:  # noqa: BLE001 (call() reports the student's exception)
+        return False
+    return not np.array_equal(probe, A)
+
+
+@exercise("06.2", kind="implement",
+          todo="write the body of top_left_identity(A) and run the check again",
+          verified="top_left_identity returns a new matrix with the 3 x 3 identity in the top-left "
+                   "corner and A's other entries, for 3 x 3 up to 100 x 100, non-square and "
+                   "integer A, and leaves A unchanged",
+          hint="B = A.astype(float) (a copy), then B[:3, :3] = np.eye(3)")
+def _check_top_left_identity(answer):
+    fn = student_function(answer, "top_left_identity")
+    for A in _block_cases():
+        kind = "integer " if A.dtype.kind == "i" else ""
+        where = f"for a {A.shape[0]} x {A.shape[1]} {kind}A"
+        if _changes_its_argument(fn, A):
+            raise NotYetRight(f"{where} your function changed A itself: B = A does not copy, "
+                              "it is a second name for the same array",
+                              "start from B = A.copy() (or A.astype(float)) and return B")
+        got = as_result_array(call(fn, A), A.shape, f"top_left_identity(A) {where}")
+        expected = _with_block(A, slice(0, 3), slice(0, 3), np.eye(3))
+        diagnose(got, expected, _block_mistakes(A), where, tol=0.0)
+
+
+# --- 06.3 -------------------------------------------------------------------------------------
+
+
+def _spd(n, condition, rng):
+    """A random symmetric positive definite n x n matrix with the given condition number."""
+    Q, _ = np.linalg.qr(rng.normal(size=(n, n)))
+    return (Q * np.geomspace(1.0, 1.0 / condition, n)) @ Q.T
+
+
+def _cholesky_cases():
+    """(A, b) of 06.3: a 1 x 1, a diagonal, a random 5 x 5, the book's 50 x 50 ``M M^T`` and an
+    ill-conditioned 8 x 8 (condition number 1e6)."""
+    rng = np.random.default_rng(63)
+    M = rng.uniform(-1.0, 1.0, (50, 50))
+    cases = [
+        (np.array([[4.0]]), np.array([2.0])),
+        (np.diag([1.0, 4.0, 9.0]), np.array([1.0, 2.0, 3.0])),
+        (_spd(5, 10.0, rng), rng.normal(size=5)),
+        (M @ M.T, rng.uniform(-1.0, 1.0, 50)),
+        (_spd(8, 1e6, rng), rng.normal(size=8)),
+    ]
+    return cases
+
+
+#: A symmetric matrix that is not positive definite (eigenvalues 3 and -1): Cholesky must refuse
+#: it; LU (np.linalg.solve) happily solves it.
+INDEFINITE = np.array([[1.0, 2.0], [2.0, 1.0]])
+
+
+def _triangular(L, b, lower):
+    """Solve ``L y = b`` reading only the ``lower`` (or upper) triangle of ``L``, as
+    ``scipy.linalg.solve_triangular(L, b, lower=lower)`` does."""
+    return np.linalg.solve(np.tril(L) if lower else np.triu(L), b)
+
+
+def _cholesky_mistakes(A, b):
+    L = np.linalg.cholesky(A)
+    y = _triangular(L, b, lower=True)
+    return [
+        Mistake(y, "you returned y of L y = b: the second triangular solve, L^T x = y, is missing",
+                "x = solve_triangular(L.T, y, lower=False)"),
+        Mistake(_triangular(L, y, lower=True),
+                "your second solve used L again: A = L L^T, so after L y = b comes L^T x = y",
+                "solve_triangular(L.T, y) (L.T is upper triangular)"),
+        Mistake(_triangular(L.T, y, lower=True),
+                "your second solve read the lower triangle of L^T, which is only its diagonal: "
+                "L^T is upper triangular",
+                "solve_triangular(L.T, y, lower=False) (the default)"),
+        Mistake(_triangular(L.T, _triangular(L, b, lower=False), lower=False),
+                "your first solve read the upper triangle of L, which is only its diagonal: "
+                "np.linalg.cholesky returns the lower factor, and solve_triangular assumes "
+                "upper unless told lower=True",
+                "y = solve_triangular(L, b, lower=True)"),
+    ]
+
+
+def _refuses(fn, A, b):
+    """``"refused"`` if ``fn(A, b)`` raises LinAlgError, else what it returns."""
+    try:
+        return fn(A, b)
+    except np.linalg.LinAlgError:
+        return "refused"
+
+
+@exercise("06.3", kind="implement",
+          todo="write the body of solve_cholesky(A, b) and run the check again",
+          verified="solve_cholesky solves A x = b for 1 x 1 up to 50 x 50 symmetric positive "
+                   "definite A (also with condition number 1e6) and raises LinAlgError for an "
+                   "indefinite matrix",
+          hint="c = scipy.linalg.cho_factor(A); x = scipy.linalg.cho_solve(c, b); or "
+               "L = np.linalg.cholesky(A) and two solve_triangular calls")
+def _check_solve_cholesky(answer):
+    fn = student_function(answer, "solve_cholesky")
+    for A, b in _cholesky_cases():
+        n = len(b)
+        where = f"for a {n} x {n} A (condition number {np.linalg.cond(A):.0e})"
+        got = as_result_array(call(fn, A, b), (n,), f"solve_cholesky(A, b) {where}")
+        expected = np.linalg.solve(A, b)
+        # a backward-stable solve is accurate to about cond(A) * 1e-16 relative
+        tol = 1e-12 * np.linalg.cond(A) * max(1.0, np.abs(expected).max())
+        diagnose(got, expected, _cholesky_mistakes(A, b), where, tol=tol)
+    result = call(_refuses, fn, INDEFINITE, np.array([1.0, 0.0]))
+    if not (isinstance(result, str) and result == "refused"):
+        raise NotYetRight(f"for the indefinite A = {fmt(INDEFINITE)} (eigenvalues 3 and -1) your "
+                          f"function returned {fmt(result)} instead of raising LinAlgError: "
+                          "Cholesky exists only for positive definite matrices, so it looks as if "
+                          "you solved with LU (np.linalg.solve) or the inverse",
+                          "factor with np.linalg.cholesky or scipy.linalg.cho_factor, which raise "
+                          "np.linalg.LinAlgError here; don't catch it")
+
+
+# --- 06.4 -------------------------------------------------------------------------------------
+
+#: The syllabus's data: poses T_robot_world of two robots (quaternions [w, x, y, z], not unit),
+#: and a point seen by robot 1. The first case of 06.4.
+TWO_ROBOTS = (
+    np.array([0.35, 0.2, 0.3, 0.1]), np.array([0.3, 0.1, 0.1]),
+    np.array([-0.5, 0.4, -0.1, 0.2]), np.array([-0.1, 0.5, 0.3]),
+    np.array([0.5, 0.0, 0.2]),
+)
+
+
+def _unit_formula(q):
+    """The unit-quaternion matrix formula applied to ``q`` as it is (right only if |q| = 1)."""
+    w, x, y, z = q
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def _two_robot_cases():
+    rng = np.random.default_rng(64)
+    random_case = (rng.normal(size=4), rng.normal(size=3), rng.normal(size=4),
+                   rng.normal(size=3), rng.normal(size=3))
+    return (
+        ("for the syllabus's data", TWO_ROBOTS),
+        ("for random poses", random_case),
+        ("when robot 1 sits at the world origin unrotated (q1 = [1, 0, 0, 0], t1 = 0)",
+         (np.array([1.0, 0, 0, 0]), np.zeros(3), np.array([0.0, 0.6, 0.0, 0.8]),
+          np.array([1.0, 2.0, 3.0]), np.array([1.0, -1.0, 0.5]))),
+    )
+
+
+def _two_robot_mistakes(q1, t1, q2, t2, p1):
+    R1, R2 = sc.quat_to_matrix(q1), sc.quat_to_matrix(q2)
+    p_world = R1.T @ (p1 - t1)
+    Rx1, Rx2 = sc.quat_to_matrix(np.roll(q1, -1)), sc.quat_to_matrix(np.roll(q2, -1))
+    U1, U2 = _unit_formula(q1), _unit_formula(q2)
+    return [
+        Mistake(Rx2 @ (Rx1.T @ (p1 - t1)) + t2,
+                "you read the quaternions as [x, y, z, w]: they are given scalar first, "
+                "[w, x, y, z] (like Eigen's constructor Quaterniond(w, x, y, z))",
+                "w = q[0], and the vector part is q[1:]"),
+        Mistake(U2 @ (U1.T @ (p1 - t1)) + t2,
+                "you used the quaternions without normalising them: |q1| and |q2| are not 1, "
+                "and the unit-quaternion formula then gives no rotation matrix",
+                "q = q / np.linalg.norm(q) first"),
+        Mistake(U2 @ np.linalg.solve(U1, p1 - t1) + t2,
+                "you used the quaternions without normalising them (the inverse was right, but "
+                "R(q) from the unit formula is not a rotation when |q| != 1)",
+                "q = q / np.linalg.norm(q) first"),
+        Mistake(R2.T @ (R1 @ p1 + t1 - t2),
+                "you read the poses as T_world_robot: they are T_robot_world (world -> robot), "
+                "so p_1 = T_1w p_w and the world point is T_1w^{-1} p_1",
+                "p_w = R1^T (p1 - t1), then p2 = R2 p_w + t2"),
+        Mistake(R2 @ (R1.T @ p1 - t1) + t2,
+                "your inverse of T_1w is [R1^T, -t1]: the translation of the inverse is -R1^T t1",
+                "p_w = R1^T (p1 - t1)"),
+        Mistake(p_world,
+                "you returned the point in world coordinates: one more step takes it into "
+                "robot 2's frame", "p2 = R2 p_w + t2"),
+        Mistake(R1 @ (R2.T @ (p1 - t2)) + t1,
+                "you went from robot 2 to robot 1: the point is seen by robot 1 and wanted in "
+                "robot 2's frame", "p2 = T_2w T_1w^{-1} p1"),
+    ]
+
+
+@exercise("06.4", kind="implement",
+          todo="write the body of point_in_robot2(q1, t1, q2, t2, p1) and run the check again",
+          verified="point_in_robot2 gives (-0.0309731, 0.73499, 0.296108) for the syllabus's data "
+                   "and the right point for random and identity poses",
+          hint="normalise q1, q2; R_k from the quaternion; p_w = R1^T (p1 - t1); p2 = R2 p_w + t2")
+def _check_two_robots(answer):
+    fn = student_function(answer, "point_in_robot2")
+    for where, (q1, t1, q2, t2, p1) in _two_robot_cases():
+        got = as_result_array(call(fn, q1, t1, q2, t2, p1), (3,), f"point_in_robot2 {where}")
+        T1 = sc.make_transform(sc.quat_to_matrix(q1), t1)
+        T2 = sc.make_transform(sc.quat_to_matrix(q2), t2)
+        expected = sc.transform_points(T2 @ sc.transform_inverse(T1), p1)
+        diagnose(got, expected, _two_robot_mistakes(q1, t1, q2, t2, p1), where)
+
+
+# --- 06.5 -------------------------------------------------------------------------------------
+
+
+def _relative_pose_cases():
+    rng = np.random.default_rng(65)
+
+    def pose():
+        return sc.make_transform(sc.rotvec_to_matrix(rng.normal(size=3)), rng.normal(size=3))
+
+    T = pose()
+    return (
+        ("for two random poses", pose(), pose()),
+        ("for T_wa = I (then T_ab = T_wb)", np.eye(4), pose()),
+        ("for equal poses (then T_ab = I)", T, T.copy()),
+        ("for a turn of 180 degrees about z between the poses",
+         T, T @ sc.make_transform(sc.rotz(np.pi), [1.0, 0.0, 0.0])),
+    )
+
+
+def _relative_pose_mistakes(T_wa, T_wb):
+    inv = sc.transform_inverse
+    return [
+        Mistake(inv(T_wb) @ T_wa,
+                "you returned T_ba = T_wb^{-1} T_wa, the pose of a in b: the inverse of T_ab",
+                "T_ab = T_aw T_wb = T_wa^{-1} T_wb"),
+        Mistake(T_wb @ inv(T_wa),
+                "you returned T_wb T_wa^{-1}: that is the motion from a to b expressed in the "
+                "world frame, not b's pose in a's frame",
+                "T_ab = T_wa^{-1} T_wb: the frame names chain, a<-w then w<-b"),
+        Mistake(T_wa @ inv(T_wb),
+                "you returned T_wa T_wb^{-1}, the products in the wrong order",
+                "T_ab = T_wa^{-1} T_wb"),
+        Mistake(T_wa.T @ T_wb,
+                "you transposed the whole 4 x 4 T_wa: T^T is not T^{-1}, because of the "
+                "translation column (only the rotation block has R^{-1} = R^T)",
+                "sc.transform_inverse(T_wa), or build [[R^T, -R^T t], [0, 1]]"),
+        Mistake(T_wb - T_wa,
+                "you subtracted the matrices: poses compose by products, not differences",
+                "T_ab = T_wa^{-1} T_wb"),
+    ]
+
+
+@exercise("06.5", kind="implement",
+          todo="write the body of relative_pose(T_wa, T_wb) and run the check again",
+          verified="relative_pose gives T_ab = T_wa^{-1} T_wb for random poses, the identity, "
+                   "equal poses and a 180-degree turn",
+          hint="T_ab = T_aw T_wb, and T_aw = T_wa^{-1} = [[R^T, -R^T t], [0, 1]]")
+def _check_relative_pose(answer):
+    fn = student_function(answer, "relative_pose")
+    for where, T_wa, T_wb in _relative_pose_cases():
+        got = as_result_array(call(fn, T_wa, T_wb), (4, 4), f"relative_pose {where}")
+        expected = sc.transform_inverse(T_wa) @ T_wb
+        diagnose(got, expected, _relative_pose_mistakes(T_wa, T_wb), where)
+
+
+# --- 06.6 -------------------------------------------------------------------------------------
+
+
+def _poses(rotations):
+    """Poses with the given rotations and positions along x (the positions do not matter)."""
+    n = len(rotations)
+    return sc.make_transform(np.asarray(rotations), np.outer(np.arange(n), [1.0, 0.0, 0.0]))
+
+
+def _travel_cases():
+    rng = np.random.default_rng(66)
+    wobble = sc.rotvec_to_matrix(np.cumsum(0.2 * rng.normal(size=(12, 3)), axis=0))
+    same = sc.rotvec_to_matrix([-1.0, -1.0, -1.0])
+    return (
+        ("for a full turn about z in 10 steps of 36 degrees (net rotation 0)",
+         _poses(sc.rotz(np.deg2rad(np.arange(0.0, 361.0, 36.0))))),
+        ("for yaw 170, 175, 180, -175, -170 degrees (across ±180)",
+         _poses(sc.rotz(np.deg2rad([170.0, 175.0, 180.0, -175.0, -170.0])))),
+        ("for 12 orientations about changing axes", _poses(wobble)),
+        # (tr(R^T R) - 1) / 2 rounds to 1 + 4e-16 for this R: arccos without clipping gives nan
+        ("for two equal poses", _poses([same, same])),
+        ("for a single pose", _poses([sc.roty(1.0)])),
+    )
+
+
+def _angle(R):
+    """The rotation angle in [0, pi] of rotation matrices."""
+    return np.linalg.norm(sc.matrix_to_rotvec(R), axis=-1)
+
+
+def _travel_mistakes(poses):
+    R = poses[:, :3, :3]
+    steps = _angle(np.swapaxes(R[:-1], -1, -2) @ R[1:])
+    yaw = np.asarray(sc.matrix_to_euler_zyx(R)[0])
+    return [
+        Mistake(np.rad2deg(steps.sum()), "your angle is in degrees", "return radians"),
+        Mistake(_angle(R[0].T @ R[-1]),
+                "you returned the net rotation from the first to the last pose: the exercise "
+                "asks for the rotation travelled, the sum over every step",
+                "sum the angles of R_i^T R_{i+1} for i = 0 .. N-2"),
+        Mistake(np.abs(np.diff(_angle(R))).sum(),
+                "you summed the changes of each pose's own angle |θ_{i+1} - θ_i|: the angle of "
+                "R_i measures from the world frame, and two orientations with equal angles "
+                "about different axes (or the same angle turning further past 180 degrees) "
+                "differ by a rotation that this misses",
+                "the step's rotation is R_i^T R_{i+1}; take its angle"),
+        Mistake(np.abs(np.diff(yaw)).sum(),
+                "you summed the changes of the yaw angle: yaw jumps by 360 degrees where it "
+                "wraps at ±180, and misses rotations about other axes",
+                "the step's rotation is R_i^T R_{i+1}; take its angle"),
+    ]
+
+
+def _is_nan(value) -> bool:
+    """True if the student's result is a single NaN."""
+    try:
+        return bool(np.isnan(float(value)))
+    except (TypeError, ValueError):
+        return False
+
+
+@exercise("06.6", kind="implement",
+          todo="write the body of rotation_travelled(poses) and run the check again",
+          verified="rotation_travelled sums the angles of the steps R_i^T R_{i+1}: 2 pi for a full "
+                   "turn, 20 degrees across yaw ±180, 0 for equal poses and a single pose",
+          hint="for each step the angle of R_i^T R_{i+1} is arctan2(|w|/2, (tr - 1)/2), or "
+               "np.linalg.norm(sc.matrix_to_rotvec(...))")
+def _check_rotation_travelled(answer):
+    fn = student_function(answer, "rotation_travelled")
+    for where, poses in _travel_cases():
+        result = call(fn, poses)
+        if _is_nan(result):
+            raise NotYetRight(f"{where} your result is nan: for equal poses (tr R - 1)/2 rounds "
+                              "to slightly above 1, and arccos of that is nan",
+                              "np.arccos(np.clip(c, -1, 1)), or the atan2 form")
+        got = as_result_array(result, (), f"rotation_travelled(poses) {where}")
+        R = poses[:, :3, :3]
+        expected = _angle(np.swapaxes(R[:-1], -1, -2) @ R[1:]).sum()
+        diagnose(got, expected, _travel_mistakes(poses), where, tol=1e-9)

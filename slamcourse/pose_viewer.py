@@ -1,0 +1,301 @@
+r"""The interactive pose viewer of notebook 06 (the book's ``visualizeGeometry``).
+
+:func:`pose_viewer` returns an ipywidgets layout: six sliders, yaw, pitch, roll (degrees) and
+x, y, z (metres), set one pose
+
+.. math::
+    T_{WB} = \begin{bmatrix} R_z(\text{yaw}) R_y(\text{pitch}) R_x(\text{roll}) & t \\
+    0^T & 1 \end{bmatrix}, \qquad t = (x, y, z)^T,
+
+the pose of a body frame B in the world frame W, so that :math:`p_W = T_{WB}\, p_B`. Beside the
+sliders, a 3D view (:func:`draw_pose`: the world frame, the body frame, the translation ``t``)
+and a live readout of ``T``, the quaternion in both storage orders, the rotation vector, the
+axis and angle, and the Euler angles read back from ``R`` (with a note at gimbal lock).
+
+The readout is a pure function, :func:`pose_readout` (built on the conversion calculator,
+:func:`slamcourse.convert.convert`), shown by :func:`pose_readout_html`, so it is tested without
+a browser. The figure is rendered to a PNG with matplotlib's Agg canvas (no pyplot, whatever the
+backend) and put into an ``ipywidgets.Output``; each slider change replaces it.
+
+Like the rest of slamcourse the functions take radians; only the sliders speak degrees.
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validation import as_array, check_positive
+from .convert import convert
+from .transform import make_transform
+
+#: Slider limits: angles in degrees (yaw, roll in [-180, 180], pitch in [-90, 90]), x, y, z in
+#: metres.
+SLIDER_LIMITS = {
+    "yaw": (-180.0, 180.0),
+    "pitch": (-90.0, 90.0),
+    "roll": (-180.0, 180.0),
+    "x": (-1.5, 1.5),
+    "y": (-1.5, 1.5),
+    "z": (-1.5, 1.5),
+}
+
+#: Half the side of the fixed, equal-aspect cube the viewer draws in (metres): the sliders'
+#: 1.5 m plus most of the body frame's axes.
+VIEW_LIMIT = 2.0
+
+_ANGLES = ("yaw", "pitch", "roll")
+
+
+@dataclass(frozen=True)
+class PoseReadout:
+    """Everything the pose viewer shows for one pose ``T_world_body``.
+
+    Attributes
+    ----------
+    T : numpy.ndarray, shape (4, 4)
+        ``[[R, t], [0, 1]]`` with ``R = Rz(yaw) Ry(pitch) Rx(roll)``.
+    quat_wxyz : numpy.ndarray, shape (4,)
+        The unit quaternion of ``R``, ``w >= 0``, scalar first (slamcourse, Eigen's constructor).
+    quat_xyzw : numpy.ndarray, shape (4,)
+        The same, scalar last (Eigen ``coeffs()``, SciPy's default, ROS, TUM files).
+    rotvec : numpy.ndarray, shape (3,)
+        The rotation vector ``θ n``, ``θ`` in [0, pi].
+    axis : numpy.ndarray, shape (3,)
+        The unit axis ``n`` (any axis when ``θ = 0``).
+    angle : float
+        ``θ`` in radians.
+    euler : numpy.ndarray, shape (3,)
+        (yaw, pitch, roll) in radians read back from ``R`` by
+        :func:`slamcourse.matrix_to_euler_zyx`: the sliders' values, except where the
+        representation is not unique (yaw or roll at ±180°, gimbal lock).
+    gimbal_lock : bool
+        True at pitch = ±90°, where roll is set to 0 and yaw carries yaw ∓ roll.
+    notes : tuple of str
+        The calculator's notes (gimbal lock, near lock, angle 0 or 180°).
+    """
+
+    T: np.ndarray
+    quat_wxyz: np.ndarray
+    quat_xyzw: np.ndarray
+    rotvec: np.ndarray
+    axis: np.ndarray
+    angle: float
+    euler: np.ndarray
+    gimbal_lock: bool
+    notes: tuple[str, ...]
+
+
+def pose_readout(yaw, pitch, roll, x, y, z) -> PoseReadout:
+    r"""The readout of the pose viewer for one pose: T and every rotation representation.
+
+    Parameters
+    ----------
+    yaw, pitch, roll : float
+        Intrinsic Z-Y-X Euler angles in radians, :math:`R = R_z(\text{yaw}) R_y(\text{pitch})
+        R_x(\text{roll})`.
+    x, y, z : float
+        The translation ``t``: the body origin in world coordinates.
+
+    Returns
+    -------
+    PoseReadout
+
+    Raises
+    ------
+    ValueError
+        If a value is not a finite number.
+    """
+    angles = as_array([yaw, pitch, roll], "yaw, pitch, roll", (3,))
+    t = as_array([x, y, z], "x, y, z", (3,))
+    rotation = convert("euler-zyx", angles.tolist(), degrees=False)
+    R = np.array(rotation["matrix"])
+    return PoseReadout(
+        T=make_transform(R, t),
+        quat_wxyz=np.array(rotation["quat_wxyz"]),
+        quat_xyzw=np.array(rotation["quat_xyzw"]),
+        rotvec=np.array(rotation["rotvec"]),
+        axis=np.array(rotation["axis"]),
+        angle=rotation["angle_rad"],
+        euler=np.array([rotation["euler_zyx_rad"][name] for name in _ANGLES]),
+        gimbal_lock=rotation["gimbal_lock"],
+        notes=tuple(rotation["notes"]),
+    )
+
+
+def _numbers(values, decimals: int = 4) -> str:
+    """``[a, b, c]`` with fixed decimals and no ``-0.0000``."""
+    return "[" + ", ".join(f"{round(float(v), decimals) + 0.0:.{decimals}f}" for v in values) + "]"
+
+
+def pose_readout_html(readout: PoseReadout) -> str:
+    """The readout as a small HTML block: T as a table, then one line per representation."""
+    rows = "".join(
+        "<tr>" + "".join(f"<td style='padding:0 6px;text-align:right'>"
+                         f"{round(float(v), 4) + 0.0:.4f}</td>" for v in row) + "</tr>"
+        for row in readout.T
+    )
+    yaw, pitch, roll = np.rad2deg(readout.euler)
+    lines = [
+        f"quaternion [w, x, y, z]: {_numbers(readout.quat_wxyz)}",
+        f"quaternion [x, y, z, w] (Eigen coeffs(), SciPy, TUM): {_numbers(readout.quat_xyzw)}",
+        f"rotation vector θn: {_numbers(readout.rotvec)} (|θn| = {readout.angle:.4f} rad)",
+        f"axis n: {_numbers(readout.axis)}, angle θ = {np.rad2deg(readout.angle):.2f}&deg;",
+        f"Euler Z-Y-X read back from R: yaw {yaw:.2f}&deg;, pitch {pitch:.2f}&deg;, "
+        f"roll {roll:.2f}&deg;",
+    ]
+    html = [
+        "<div style='font-family:monospace;font-size:13px'>",
+        "<b>T_world_body = [[Rz(yaw) Ry(pitch) Rx(roll), t], [0, 1]]</b>",
+        f"<table style='border-left:1px solid;border-right:1px solid'>{rows}</table>",
+        *(f"<div>{line}</div>" for line in lines),
+    ]
+    for note in readout.notes:
+        html.append("<div style='margin-top:4px;padding:3px 6px;background:#fff4d6;"
+                    f"border:1px solid #b8860b'>&#9888; {note}</div>")
+    html.append("</div>")
+    return "".join(html)
+
+
+def draw_pose(ax, T, body_length=0.8, limit=VIEW_LIMIT):
+    """Draw the world frame W, the body frame B at ``T = T_world_body`` and the translation.
+
+    The world axes have length 1, the body axes ``body_length`` (both red, green, blue for x, y,
+    z); a grey arrow runs from W's origin to B's origin (the translation ``t``) and a dotted line
+    drops from B's origin to the ground plane z = 0, so that the height can be read. The view is
+    the fixed cube ``[-limit, limit]^3`` with equal aspect, so that poses can be compared.
+
+    Parameters
+    ----------
+    ax : Axes3D
+        The axes to draw in (clear it first when redrawing).
+    T : array_like, shape (4, 4)
+        The body's pose in the world frame.
+    body_length : float, optional
+        Length of the body frame's axes.
+    limit : float, optional
+        Half the side of the view cube.
+
+    Returns
+    -------
+    dict
+        ``"world"`` and ``"body"``: the x, y, z axis lines of each frame (as
+        :func:`slamcourse.plot.plot_frame`); ``"translation"``: the arrow.
+    """
+    from .plot import plot_frame, plot_path, plot_vector
+
+    T = as_array(T, "T", (4, 4))
+    if T.ndim != 2:
+        raise ValueError(f"T: expected a single pose of shape (4, 4), got {T.shape}")
+    T = make_transform(T[:3, :3], T[:3, 3])  # checks that R is a rotation
+    limit = check_positive(limit, "limit")
+    t = T[:3, 3]
+    artists = {
+        "world": plot_frame(ax, np.eye(4), label="{W}", length=1.0),
+        "translation": plot_vector(ax, t, color="0.35", label="t", linewidth=1.5),
+        "body": plot_frame(ax, T, label="{B}", length=body_length, linewidth=3.0),
+    }
+    plot_path(ax, np.stack([t, [t[0], t[1], 0.0]]), color="0.6", linestyle=":", linewidth=1.0)
+    ticks = np.arange(-np.floor(limit), np.floor(limit) + 1.0)  # whole metres
+    for set_limits, set_ticks in ((ax.set_xlim3d, ax.set_xticks), (ax.set_ylim3d, ax.set_yticks),
+                                  (ax.set_zlim3d, ax.set_zticks)):
+        set_limits(-limit, limit)
+        set_ticks(ticks)
+    ax.set_box_aspect((1.0, 1.0, 1.0))
+    return artists
+
+
+def pose_png(T, title=None, size=4.8, dpi=80) -> bytes:
+    """A PNG of :func:`draw_pose` at ``T``, drawn without pyplot (Agg canvas, no open figure)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from .plot import new_3d_axes
+
+    fig = Figure(figsize=(size, size), dpi=dpi)
+    FigureCanvasAgg(fig)
+    ax = new_3d_axes(fig, title=title, labels=("x [m]", "y [m]", "z [m]"))
+    draw_pose(ax, T)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png")
+    return buffer.getvalue()
+
+
+class PoseView:
+    """The widgets of the pose viewer and the function that updates them.
+
+    Attributes
+    ----------
+    sliders : dict of str -> ipywidgets.FloatSlider
+        ``"yaw"``, ``"pitch"``, ``"roll"`` in degrees, ``"x"``, ``"y"``, ``"z"`` in metres.
+    readout : ipywidgets.HTML
+        :func:`pose_readout_html` of the current pose.
+    figure : ipywidgets.Output
+        Holds one PNG of the pose (:func:`pose_png`), replaced on every change.
+    layout : ipywidgets.HBox
+        Sliders and readout on the left, the figure on the right.
+    """
+
+    def __init__(self, yaw=30.0, pitch=20.0, roll=10.0, x=1.2, y=0.8, z=1.0):
+        import ipywidgets as widgets
+
+        start = {"yaw": yaw, "pitch": pitch, "roll": roll, "x": x, "y": y, "z": z}
+        self.sliders = {
+            name: widgets.FloatSlider(
+                value=start[name], min=low, max=high,
+                step=0.5 if name in _ANGLES else 0.05,
+                description=f"{name} (deg)" if name in _ANGLES else f"{name} (m)",
+                continuous_update=False, readout_format=".1f" if name in _ANGLES else ".2f",
+                style={"description_width": "80px"}, layout=widgets.Layout(width="340px"),
+            )
+            for name, (low, high) in SLIDER_LIMITS.items()
+        }
+        self.readout = widgets.HTML()
+        self.figure = widgets.Output(layout=widgets.Layout(width="400px", height="400px"))
+        self.layout = widgets.HBox(
+            [widgets.VBox([*self.sliders.values(), self.readout]), self.figure]
+        )
+        for slider in self.sliders.values():
+            slider.observe(self.update, names="value")
+        self.update()
+
+    def pose(self) -> tuple[float, ...]:
+        """The slider values as (yaw, pitch, roll) in radians and (x, y, z) in metres."""
+        values = {name: slider.value for name, slider in self.sliders.items()}
+        angles = np.deg2rad([values[name] for name in _ANGLES])
+        return (*(float(a) for a in angles), values["x"], values["y"], values["z"])
+
+    def update(self, change=None) -> None:
+        """Recompute the readout and redraw the pose from the sliders (the observer)."""
+        readout = pose_readout(*self.pose())
+        self.readout.value = pose_readout_html(readout)
+        title = "yaw {:.1f}°, pitch {:.1f}°, roll {:.1f}°".format(
+            *(self.sliders[name].value for name in _ANGLES))
+        png = base64.b64encode(pose_png(readout.T, title=title)).decode("ascii")
+        self.figure.outputs = ({
+            "output_type": "display_data",
+            "data": {"image/png": png, "text/plain": "<pose figure>"},
+            "metadata": {},
+        },)
+
+
+def pose_viewer(yaw=30.0, pitch=20.0, roll=10.0, x=1.2, y=0.8, z=1.0):
+    """The interactive pose viewer: sliders, a live readout and a 3D view of the body frame.
+
+    Parameters
+    ----------
+    yaw, pitch, roll : float, optional
+        Start angles in degrees.
+    x, y, z : float, optional
+        Start translation in metres.
+
+    Returns
+    -------
+    ipywidgets.HBox
+        Display it (make it the last expression of a cell). Its observers live in a
+        :class:`PoseView`; use that class to reach the sliders from code.
+    """
+    return PoseView(yaw, pitch, roll, x, y, z).layout

@@ -1,0 +1,164 @@
+"""The interactive gimbal of notebook 04: the Jacobian, the readout and the widget wiring.
+
+The Jacobian is checked against sympy's derivative of the Z-Y-X matrix; the readout is a pure
+function, tested without a browser; the widget is tested by moving its sliders from Python,
+which runs the same observer a slider in JupyterLab runs, and by calling its update directly.
+"""
+
+import base64
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import ipywidgets as widgets  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+import sympy as sp  # noqa: E402
+
+import slamcourse as sc  # noqa: E402
+from slamcourse import symbolic as sym  # noqa: E402
+from slamcourse.gimbal import (  # noqa: E402
+    GimbalView,
+    euler_zyx_jacobian,
+    gimbal_png,
+    gimbal_readout,
+    gimbal_widget,
+    readout_html,
+)
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.fixture(scope="module")
+def sympy_jacobian():
+    """The Jacobian of vec(Rz Ry Rx) by (yaw, pitch, roll), from sympy, as a numpy function."""
+    angles = sp.symbols("yaw pitch roll", real=True)
+    R = sym.euler_zyx_matrix(*angles)
+    return sp.lambdify(angles, R.reshape(9, 1).jacobian(angles), "numpy")
+
+
+def test_jacobian_matches_sympy_at_random_angles(sympy_jacobian):
+    rng = np.random.default_rng(4)
+    for yaw, pitch, roll in rng.uniform(-4.0, 4.0, size=(50, 3)):
+        expected = np.array(sympy_jacobian(yaw, pitch, roll), dtype=float)
+        assert np.abs(euler_zyx_jacobian(yaw, pitch, roll) - expected).max() < 1e-14
+
+
+def test_jacobian_matches_finite_differences():
+    angles = np.array([0.3, -1.1, 2.0])
+    h = 1e-6
+    for k in range(3):
+        step = np.zeros(3)
+        step[k] = h
+        central = (sc.euler_zyx_to_matrix(*(angles + step))
+                   - sc.euler_zyx_to_matrix(*(angles - step))) / (2 * h)
+        assert np.abs(euler_zyx_jacobian(*angles)[:, k] - central.reshape(9)).max() < 1e-9
+
+
+def test_jacobian_is_batched_with_broadcasting():
+    yaw = np.array([[0.1], [0.2]])
+    pitch = np.array([0.3, 0.4, 0.5])
+    J = euler_zyx_jacobian(yaw, pitch, -0.7)
+    assert J.shape == (2, 3, 9, 3)
+    assert np.array_equal(J[1, 2], euler_zyx_jacobian(0.2, 0.5, -0.7))
+
+
+def test_jacobian_rejects_non_finite_angles():
+    with pytest.raises(ValueError, match="pitch"):
+        euler_zyx_jacobian(0.0, np.nan, 0.0)
+
+
+def test_singular_values_follow_the_closed_form():
+    rng = np.random.default_rng(5)
+    for yaw, pitch, roll in rng.uniform(-np.pi, np.pi, size=(30, 3)):
+        pitch = pitch / 2
+        s = abs(np.sin(pitch))
+        expected = np.sort([np.sqrt(2 * (1 + s)), np.sqrt(2.0), np.sqrt(2 * (1 - s))])[::-1]
+        got = gimbal_readout(yaw, pitch, roll).singular_values
+        assert np.allclose(got, expected, atol=1e-12)
+
+
+@pytest.mark.parametrize(("pitch_deg", "rank", "near_lock"), [
+    (0.0, 3, False), (45.0, 3, False), (88.9, 3, False), (89.1, 3, True),
+    (89.9999, 3, True), (90.0, 2, True), (-90.0, 2, True), (-89.5, 3, True),
+])
+def test_rank_drops_only_at_the_lock_and_warning_within_one_degree(pitch_deg, rank, near_lock):
+    readout = gimbal_readout(0.4, np.radians(pitch_deg), -0.7)
+    assert readout.rank == rank
+    assert readout.near_lock is near_lock
+    assert readout.degrees_from_lock == pytest.approx(90.0 - abs(pitch_deg), abs=1e-9)
+
+
+def test_readout_matrix_is_the_euler_matrix():
+    readout = gimbal_readout(0.4, 0.2, -0.7)
+    assert np.array_equal(readout.R, sc.euler_zyx_to_matrix(0.4, 0.2, -0.7))
+    assert readout.smallest_singular_value == pytest.approx(np.sqrt(2 * (1 - np.sin(0.2))))
+
+
+def test_readout_html_shows_matrix_rank_and_warning():
+    normal = readout_html(gimbal_readout(0.0, np.radians(20.0), 0.0))
+    assert "0.9397" in normal and "-0.3420" in normal  # cos 20°, -sin 20°
+    assert "rank of the Jacobian" in normal and "<b>3</b>" in normal
+    assert "Gimbal lock" not in normal
+    up = readout_html(gimbal_readout(0.0, np.radians(89.5), 0.0))
+    assert "Gimbal lock" in up and "0.50&deg; from +90&deg;" in up and "yaw - roll" in up
+    down = readout_html(gimbal_readout(0.0, -np.pi / 2, 0.0))
+    assert "<b>2</b>" in down and "from -90&deg;" in down and "yaw + roll" in down
+
+
+def test_readout_rejects_bad_tolerances():
+    with pytest.raises(ValueError, match="lock_margin"):
+        gimbal_readout(0.0, 0.0, 0.0, lock_margin=0.0)
+
+
+def test_png_is_an_image_and_leaves_no_pyplot_figure():
+    before = plt.get_fignums()
+    png = gimbal_png(0.1, 0.2, 0.3)
+    assert png.startswith(PNG_SIGNATURE)
+    assert plt.get_fignums() == before
+
+
+def shown_png(view):
+    (output,) = view.figure.outputs
+    assert output["output_type"] == "display_data"
+    return base64.b64decode(output["data"]["image/png"])
+
+
+def test_widget_layout_sliders_readout_and_figure():
+    box = gimbal_widget(10.0, 20.0, 30.0)
+    assert isinstance(box, widgets.HBox)
+    controls, figure = box.children
+    sliders, readout = controls.children[:3], controls.children[3]
+    assert [s.description for s in sliders] == ["yaw (deg)", "pitch (deg)", "roll (deg)"]
+    assert all(isinstance(s, widgets.FloatSlider) for s in sliders)
+    assert [s.value for s in sliders] == [10.0, 20.0, 30.0]
+    assert (sliders[1].min, sliders[1].max) == (-90.0, 90.0)
+    assert (sliders[0].min, sliders[0].max) == (-180.0, 180.0)
+    assert isinstance(readout, widgets.HTML) and "R = Rz(yaw) Ry(pitch) Rx(roll)" in readout.value
+    assert isinstance(figure, widgets.Output) and len(figure.outputs) == 1
+
+
+def test_moving_a_slider_updates_readout_and_redraws():
+    view = GimbalView(30.0, 20.0, 10.0)
+    readout_before, png_before = view.readout.value, shown_png(view)
+    assert "Gimbal lock" not in readout_before
+    view.sliders["pitch"].value = 89.5           # what dragging the slider does: runs the observer
+    assert view.readout.value != readout_before
+    assert "Gimbal lock" in view.readout.value
+    assert view.readout.value == readout_html(gimbal_readout(*np.radians([30.0, 89.5, 10.0])))
+    png_after = shown_png(view)
+    assert png_after.startswith(PNG_SIGNATURE) and png_after != png_before
+
+
+def test_update_called_directly_reads_the_sliders():
+    view = GimbalView(0.0, 0.0, 0.0)
+    slider = view.sliders["yaw"]
+    slider.unobserve(view.update, names="value")
+    slider.value = 45.0                          # no observer now: nothing changes yet
+    before = view.readout.value
+    assert before == readout_html(gimbal_readout(0.0, 0.0, 0.0))
+    view.update({"name": "value", "old": 0.0, "new": 45.0})
+    assert view.readout.value == readout_html(gimbal_readout(np.radians(45.0), 0.0, 0.0))
+    assert np.allclose(view.angles(), [np.radians(45.0), 0.0, 0.0])
