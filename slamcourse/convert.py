@@ -184,6 +184,25 @@ def _input_rotation(form: str, values: np.ndarray, unit: float, tol: float,
     return q, quat_to_matrix(q)
 
 
+def _euler_and_lock(R: np.ndarray) -> tuple[np.ndarray, bool]:
+    """Z-Y-X Euler angles of ``R`` and whether it is at gimbal lock.
+
+    The lock is what :func:`slamcourse.matrix_to_euler_zyx` reports with its
+    ``GimbalLockWarning``; here that warning becomes a note of the result, so it is caught
+    (any other warning is passed on).
+    """
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        euler = np.array(matrix_to_euler_zyx(R), dtype=float)
+    lock = False
+    for w in caught:
+        if issubclass(w.category, GimbalLockWarning):
+            lock = True
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    return euler, lock
+
+
 def _special_case_notes(axis, angle: float, euler, lock: bool, notes: list[str]) -> None:
     """Notes on where the representations have a special case for this rotation."""
     yaw, pitch, _ = np.degrees(euler)
@@ -253,10 +272,7 @@ def convert(form: str, numbers, degrees: bool = True, tol: float = MATRIX_TOLERA
         if form in ("quat", "quat-xyzw"):
             notes.append("the quaternion had w < 0: -q is the same rotation, shown with w >= 0")
     axis, angle = quat_to_axis_angle(q)
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", GimbalLockWarning)
-        euler = np.array(matrix_to_euler_zyx(R), dtype=float)
-    lock = any(issubclass(w.category, GimbalLockWarning) for w in caught)
+    euler, lock = _euler_and_lock(R)
     euler_deg = np.degrees(euler)
     _special_case_notes(axis, float(angle), euler, lock, notes)
     return {
@@ -383,27 +399,30 @@ def calculator_widget(form: str = "euler-zyx", numbers: str = "-30 20 10", degre
     Returns
     -------
     ipywidgets.VBox
+        Children: a row with the form (Dropdown), the unit (Checkbox) and the numbers the form
+        takes (HTML); the numbers (Text); the result (HTML).
     """
+    import html
+
     import ipywidgets as widgets
 
     form_box = widgets.Dropdown(options=list(FORMS), value=form, description="form")
-    numbers_box = widgets.Text(value=numbers, description="numbers",
-                               layout=widgets.Layout(width="60%"))
     degrees_box = widgets.Checkbox(value=degrees, description="angles in degrees")
     expects = widgets.HTML()
-    output = widgets.Output()
+    numbers_box = widgets.Text(value=numbers, description="numbers",
+                               layout=widgets.Layout(width="60%"))
+    result = widgets.HTML()
 
     def refresh(_change=None):
         expects.value = f"<code>{form_box.value} {FORMS[form_box.value][0]}</code>"
-        output.clear_output()
-        with output:
-            try:
-                print(format_text(convert(form_box.value, numbers_box.value,
-                                          degrees=degrees_box.value)))
-            except ConversionError as exc:
-                print(f"refused: {exc}")
+        try:
+            result_dict = convert(form_box.value, numbers_box.value, degrees=degrees_box.value)
+            text = format_text(result_dict)
+        except ConversionError as exc:
+            text = f"refused: {exc}"
+        result.value = f"<pre>{html.escape(text)}</pre>"
 
     for box in (form_box, numbers_box, degrees_box):
         box.observe(refresh, names="value")
     refresh()
-    return widgets.VBox([widgets.HBox([form_box, degrees_box, expects]), numbers_box, output])
+    return widgets.VBox([widgets.HBox([form_box, degrees_box, expects]), numbers_box, result])

@@ -37,6 +37,10 @@ LOCK_MARGIN = np.deg2rad(1.0)
 #: (1.7e-6 at 89.9999°); at ±90° in float64 it is rounding, about 2e-16.
 RANK_TOL = 1e-10
 
+#: Camera of the drawing, (elevation, azimuth) in degrees: all three rings are seen obliquely at
+#: the start values, and the yaw and pitch rings visibly share a plane at the lock.
+VIEW = (20.0, -110.0)
+
 #: Slider limits in degrees: yaw and roll in [-180, 180], pitch in [-90, 90].
 SLIDER_LIMITS = {"yaw": (-180.0, 180.0), "pitch": (-90.0, 90.0), "roll": (-180.0, 180.0)}
 
@@ -188,6 +192,7 @@ def gimbal_png(yaw, pitch, roll, size=4.8, dpi=80) -> bytes:
     ax = new_3d_axes(fig, title=(f"yaw {np.rad2deg(yaw):.1f}°, pitch {np.rad2deg(pitch):.1f}°, "
                                  f"roll {np.rad2deg(roll):.1f}°"))
     plot_gimbal(ax, yaw, pitch, roll)
+    ax.view_init(elev=VIEW[0], azim=VIEW[1])
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png")
     return buffer.getvalue()

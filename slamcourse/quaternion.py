@@ -87,11 +87,15 @@ def _as_quat(q, name: str, allow_zero: bool = False) -> tuple[np.ndarray, np.nda
 
 
 def _columns(*cols) -> np.ndarray:
-    """The arrays ``cols`` (each (n,)) side by side, as an (n, len(cols)) array."""
-    out = np.empty((cols[0].shape[0], len(cols)))
+    """The arrays ``cols`` (each (n,)) side by side, as an (n, len(cols)) array.
+
+    Kernels fill their results component by component: stored component-major, each is one
+    contiguous write, and the (n, k) result is a transposed view.
+    """
+    out = np.empty((len(cols), cols[0].shape[0]))
     for i, col in enumerate(cols):
-        out[:, i] = col
-    return out
+        out[i] = col
+    return out.T
 
 
 def _dot(a, b):
@@ -132,28 +136,30 @@ def _product_rows(qa, qb):
     return out
 
 
-def _rotate_rows(q, p):
+def _rotate_rows(q, norm2, p):
     r"""Kernel: :math:`p' = p + \tfrac{2}{|q|^2} \left(w\, (v \times p) + v \times (v \times p)
-    \right)`, which equals the vector part of :math:`q [0, p] q^{-1}`."""
+    \right)`, which equals the vector part of :math:`q [0, p] q^{-1}`; ``norm2`` is
+    :math:`|q|^2`."""
     w, v = q[:, :1], q[:, 1:]
-    s = 2.0 / _squared_norm(q)
+    s = 2.0 / norm2
     t = _cross(v, p)
     return p + s[:, None] * (w * t + _cross(v, t))
 
 
-def _quat_to_matrix_rows(q):
-    r"""Kernel: the rotation matrix of ``q / |q|`` from the products :math:`2 ab / |q|^2`."""
+def _quat_to_matrix_rows(q, norm2):
+    r"""Kernel: the rotation matrix of ``q / |q|`` from the products :math:`2 ab / |q|^2`;
+    ``norm2`` is :math:`|q|^2`."""
     w, x, y, z = q.T
-    s = 2.0 / _squared_norm(q)
+    s = 2.0 / norm2
     xs, ys, zs = x * s, y * s, z * s
     wx, wy, wz = w * xs, w * ys, w * zs
     xx, xy, xz = x * xs, x * ys, x * zs
     yy, yz, zz = y * ys, y * zs, z * zs
-    R = np.empty((q.shape[0], 3, 3))
-    R[:, 0, 0], R[:, 0, 1], R[:, 0, 2] = 1.0 - (yy + zz), xy - wz, xz + wy
-    R[:, 1, 0], R[:, 1, 1], R[:, 1, 2] = xy + wz, 1.0 - (xx + zz), yz - wx
-    R[:, 2, 0], R[:, 2, 1], R[:, 2, 2] = xz - wy, yz + wx, 1.0 - (xx + yy)
-    return R
+    R = np.empty((3, 3, q.shape[0]))  # entry-major, like _columns
+    R[0, 0], R[0, 1], R[0, 2] = 1.0 - (yy + zz), xy - wz, xz + wy
+    R[1, 0], R[1, 1], R[1, 2] = xy + wz, 1.0 - (xx + zz), yz - wx
+    R[2, 0], R[2, 1], R[2, 2] = xz - wy, yz + wx, 1.0 - (xx + yy)
+    return R.transpose(2, 0, 1)
 
 
 def _norm_and_direction(v):
@@ -190,22 +196,18 @@ def _rotvec_to_quat_rows(v):
     ``TAYLOR_THRESHOLD``."""
     theta2 = _dot(v, v)
     theta = np.sqrt(theta2)
+    half = 0.5 * theta
     small = theta < TAYLOR_THRESHOLD
-    ratio = np.where(small, 0.5 - theta2 / 48.0, np.sin(0.5 * theta) / np.where(small, 1.0, theta))
-    out = np.empty((v.shape[0], 4))
-    out[:, 0] = np.cos(0.5 * theta)
-    out[:, 1:] = ratio[:, None] * v
-    return out
+    ratio = np.where(small, 0.5 - theta2 / 48.0, np.sin(half) / np.where(small, 1.0, theta))
+    return _columns(np.cos(half), *(ratio * v.T))
 
 
 def _axis_angle_to_quat_rows(axis, angle):
     r"""Kernel: :math:`q = [\cos(\theta/2),\; n \sin(\theta/2)]` with ``n = axis / |axis|``
     (a zero axis, allowed with the angle 0, gives ``n = 0``)."""
     _, n = _norm_and_direction(axis)
-    out = np.empty((axis.shape[0], 4))
-    out[:, 0] = np.cos(0.5 * angle)
-    out[:, 1:] = n * np.sin(0.5 * angle)[:, None]
-    return out
+    half = 0.5 * angle
+    return _columns(np.cos(half), *(np.sin(half) * n.T))
 
 
 def _matrix_to_quat_rows(R):
@@ -420,9 +422,9 @@ def quat_rotate(q, p):
     ValueError
         On wrong shapes, non-finite values or a zero quaternion.
     """
-    q, _ = _as_quat(q, "q")
+    q, norm2 = _as_quat(q, "q")
     p = as_array(p, "p", (3,))
-    return blockwise(_rotate_rows, [(q, 1), (p, 1)], (3,))
+    return blockwise(_rotate_rows, [(q, 1), (norm2, 0), (p, 1)], (3,))
 
 
 # --- conversions -----------------------------------------------------------------------------
@@ -599,8 +601,8 @@ def quat_to_matrix(q):
     ValueError
         On a wrong shape, non-finite values or a zero quaternion.
     """
-    q, _ = _as_quat(q, "q")
-    return blockwise(_quat_to_matrix_rows, [(q, 1)], (3, 3))
+    q, norm2 = _as_quat(q, "q")
+    return blockwise(_quat_to_matrix_rows, [(q, 1), (norm2, 0)], (3, 3))
 
 
 def matrix_to_quat(R, tol: float = ROTATION_TOL):

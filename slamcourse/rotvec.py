@@ -46,10 +46,23 @@ SYMMETRIC_PART_COS = -0.5
 #: The axis returned for the angle 0, where every axis describes the identity.
 DEFAULT_AXIS = np.array([1.0, 0.0, 0.0])
 
+# The kernels work on columns: a batch of 3-vectors is a tuple (x, y, z) of (n,) arrays, so that
+# every step is one contiguous element-wise operation.
+
+
+def _columns(a):
+    """The three columns of rows ``a`` (n, 3)."""
+    return a[:, 0], a[:, 1], a[:, 2]
+
+
+def _dot(a, b):
+    """Row-wise dot product of two column triples."""
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
 
 def _half_angle_to_matrix_rows(w, u):
-    r"""Kernel core: Rodrigues' formula from :math:`w = \cos(\theta/2)`, :math:`u = \sin(\theta/2)
-    n` (rows ``w`` (n,), ``u`` (n, 3)), normalised by :math:`w^2 + |u|^2`:
+    r"""Kernel core: Rodrigues' formula from :math:`w = \cos(\theta/2)` and the column triple
+    :math:`u = \sin(\theta/2)\, n`, normalised by :math:`w^2 + |u|^2`:
 
     .. math:: R = \big((w^2 - |u|^2)\, I + 2\, u u^T + 2 w\, u^\wedge\big) / (w^2 + |u|^2).
 
@@ -58,7 +71,7 @@ def _half_angle_to_matrix_rows(w, u):
     forms the one with the smaller product is used, which keeps every entry within about one
     rounding of an exact rotation.
     """
-    x, y, z = u[:, 0], u[:, 1], u[:, 2]
+    x, y, z = u
     ww, xx, yy, zz = w * w, x * x, y * y, z * z
     k = 2.0 / (ww + xx + yy + zz)
     R = np.empty((len(w), 3, 3))
@@ -78,29 +91,31 @@ def _rotvec_to_matrix_rows(v):
     r"""Kernel: Rodrigues' formula of rotation vectors ``v`` (n, 3), with
     :math:`u = \sin(\theta/2)\, n = \tfrac{1}{2} \sigma v`, :math:`\sigma = \sin(\theta/2) /
     (\theta/2)` (its Taylor series below ``TAYLOR_THRESHOLD``), so no axis is needed."""
-    h = 0.5 * np.sqrt(v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1] + v[:, 2] * v[:, 2])
+    v = _columns(v)
+    h = 0.5 * np.sqrt(_dot(v, v))
     small = h < TAYLOR_THRESHOLD
-    sigma = np.where(small, 1.0 - h * h / 6.0, np.sin(h) / np.where(small, 1.0, h))
-    return _half_angle_to_matrix_rows(np.cos(h), (0.5 * sigma)[:, None] * v)
+    half_sigma = 0.5 * np.where(small, 1.0 - h * h / 6.0, np.sin(h) / np.where(small, 1.0, h))
+    return _half_angle_to_matrix_rows(np.cos(h), tuple(half_sigma * c for c in v))
 
 
 def _unit_and_norm(x):
-    """Rows ``x`` (n, 3) as unit vectors and their lengths; a zero row gives (0, 0).
+    """A column triple ``x`` as unit vectors and their lengths; a zero vector gives (0, 0).
 
-    Each row is first divided by its largest component, so that the squares in the norm
+    Each vector is first divided by its largest component, so that the squares in the norm
     neither overflow nor underflow, however long or short the vector.
     """
-    largest = np.maximum(np.maximum(np.abs(x[:, 0]), np.abs(x[:, 1])), np.abs(x[:, 2]))
-    u = x / np.where(largest == 0.0, 1.0, largest)[:, None]
-    length = np.sqrt(u[:, 0] * u[:, 0] + u[:, 1] * u[:, 1] + u[:, 2] * u[:, 2])
-    return u / np.maximum(length, 1.0)[:, None], largest * length  # length >= 1 unless u = 0
+    largest = np.maximum(np.maximum(np.abs(x[0]), np.abs(x[1])), np.abs(x[2]))
+    u = tuple(c / np.where(largest == 0.0, 1.0, largest) for c in x)
+    length = np.sqrt(_dot(u, u))
+    unit = tuple(c / np.maximum(length, 1.0) for c in u)  # length >= 1 unless u = 0
+    return unit, largest * length
 
 
 def _axis_angle_to_matrix_rows(axis, angle):
     """Kernel: Rodrigues' formula with the axis normalised (a zero axis gives the identity)."""
-    n, _ = _unit_and_norm(axis)
-    h = 0.5 * angle
-    return _half_angle_to_matrix_rows(np.cos(h), np.sin(h)[:, None] * n)
+    n, _ = _unit_and_norm(_columns(axis))
+    sin_h = np.sin(0.5 * angle)
+    return _half_angle_to_matrix_rows(np.cos(0.5 * angle), tuple(sin_h * c for c in n))
 
 
 def _axis_from_symmetric_part(R, cos_t, w):
@@ -109,44 +124,55 @@ def _axis_from_symmetric_part(R, cos_t, w):
     The column of ``S`` with the largest diagonal entry is the best-conditioned multiple of
     ``n``. Its sign is chosen so that ``n`` points along the skew part ``w = 2 sin θ n``; when
     ``w`` is exactly zero (θ = pi exactly, ``R`` symmetric) the first non-zero component of
-    ``n`` is made positive.
+    ``n`` is made positive. Returns zeros where ``S = 0`` (far from pi, not used there).
     """
-    S = 0.5 * (R + R.transpose(0, 2, 1))
-    diagonal = np.arange(3)
-    S[:, diagonal, diagonal] -= cos_t[:, None]
-    pivot = np.argmax(S[:, diagonal, diagonal], axis=1)
-    col = np.take_along_axis(S, pivot[:, None, None], axis=2)[:, :, 0]
-    toward_w = col[:, 0] * w[:, 0] + col[:, 1] * w[:, 1] + col[:, 2] * w[:, 2]
-    first_nonzero = np.take_along_axis(col, np.argmax(col != 0.0, axis=1)[:, None], axis=1)[:, 0]
+    d0, d1, d2 = R[:, 0, 0] - cos_t, R[:, 1, 1] - cos_t, R[:, 2, 2] - cos_t
+    s01 = 0.5 * (R[:, 0, 1] + R[:, 1, 0])
+    s02 = 0.5 * (R[:, 0, 2] + R[:, 2, 0])
+    s12 = 0.5 * (R[:, 1, 2] + R[:, 2, 1])
+    pivot0 = (d0 >= d1) & (d0 >= d2)
+    pivot1 = ~pivot0 & (d1 >= d2)
+    col = (
+        np.where(pivot0, d0, np.where(pivot1, s01, s02)),
+        np.where(pivot0, s01, np.where(pivot1, d1, s12)),
+        np.where(pivot0, s02, np.where(pivot1, s12, d2)),
+    )
+    toward_w = _dot(col, w)
+    first_nonzero = np.where(col[0] != 0.0, col[0], np.where(col[1] != 0.0, col[1], col[2]))
     sign = np.copysign(1.0, np.where(toward_w != 0.0, toward_w, first_nonzero))
-    length = np.sqrt(col[:, 0] * col[:, 0] + col[:, 1] * col[:, 1] + col[:, 2] * col[:, 2])
-    return col * (sign / np.where(length > 0.0, length, 1.0))[:, None]  # 0 only far from pi
+    length = np.sqrt(_dot(col, col))
+    scale = sign / np.where(length > 0.0, length, 1.0)
+    return tuple(c * scale for c in col)
 
 
-def _matrix_to_axis_angle_rows(R):
-    r"""Kernel: unit axis and angle in [0, pi] of rotation matrices ``R`` (n, 3, 3).
+def _matrix_to_axis_angle_columns(R):
+    r"""Unit axis (column triple) and angle in [0, pi] of rotation matrices ``R`` (n, 3, 3).
 
     :math:`\theta = \operatorname{atan2}(\lVert w \rVert, \operatorname{tr} R - 1)` with
     :math:`w = (R - R^T)^\vee = 2\sin\theta\, n`, accurate to rounding at every angle; the axis
     is :math:`w / \lVert w \rVert` for :math:`\cos\theta \ge -1/2` and the symmetric part's
     beyond.
     """
-    w = np.stack([R[:, 2, 1] - R[:, 1, 2], R[:, 0, 2] - R[:, 2, 0], R[:, 1, 0] - R[:, 0, 1]], 1)
-    axis_from_skew, two_sin = _unit_and_norm(w)
+    w = (R[:, 2, 1] - R[:, 1, 2], R[:, 0, 2] - R[:, 2, 0], R[:, 1, 0] - R[:, 0, 1])
+    (n0, n1, n2), two_sin = _unit_and_norm(w)
     two_cos = R[:, 0, 0] + R[:, 1, 1] + R[:, 2, 2] - 1.0
     angle = np.arctan2(two_sin, two_cos)
-    axis_from_skew = np.where(two_sin[:, None] > 0.0, axis_from_skew, DEFAULT_AXIS)
+    from_skew = (np.where(two_sin > 0.0, n0, DEFAULT_AXIS[0]), n1, n2)  # n = 0 where w = 0
     near_pi = two_cos < 2.0 * SYMMETRIC_PART_COS
-    axis = np.where(
-        near_pi[:, None], _axis_from_symmetric_part(R, 0.5 * two_cos, w), axis_from_skew
-    )
-    return axis, angle
+    from_sym = _axis_from_symmetric_part(R, 0.5 * two_cos, w)
+    return tuple(np.where(near_pi, a, b) for a, b in zip(from_sym, from_skew, strict=True)), angle
+
+
+def _matrix_to_axis_angle_rows(R):
+    """Kernel: (axis (n, 3), angle (n,)) of rotation matrices ``R`` (n, 3, 3)."""
+    axis, angle = _matrix_to_axis_angle_columns(R)
+    return np.stack(axis, axis=1), angle
 
 
 def _matrix_to_rotvec_rows(R):
-    """Kernel: the rotation vector ``θ n`` from the axis and angle."""
-    axis, angle = _matrix_to_axis_angle_rows(R)
-    return axis * angle[:, None]
+    """Kernel: the rotation vector ``θ n`` (n, 3) of rotation matrices ``R`` (n, 3, 3)."""
+    axis, angle = _matrix_to_axis_angle_columns(R)
+    return np.stack([c * angle for c in axis], axis=1)
 
 
 def rotvec_to_matrix(v):

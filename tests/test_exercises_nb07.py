@@ -90,7 +90,7 @@ def test_double_cover_mistakes(answer, diagnosis):
 
 
 def test_double_cover_from_the_formula_is_correct():
-    correct("07.5", sc.axis_angle_to_quat([0.0, 0.0, 1.0], 2 * np.pi) * -1 * -1)
+    correct("07.5", sc.axis_angle_to_quat([0.0, 0.0, 1.0], 2 * np.pi))
 
 
 @pytest.mark.parametrize(("answer", "diagnosis"), [

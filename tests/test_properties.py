@@ -17,8 +17,10 @@ Tolerances (all absolute unless said otherwise)
   entries to a few ulp, relative, and the inverse conversions are relative by the issue).
   Yaw and roll away from the lock are compared with ``CHAIN_TOL / cos(pitch)``, their condition.
 * ``ORTHO_TOL = 1e-15`` (the issue): every produced matrix has ``max |(R R^T - I)_ij|`` and
-  ``|det R - 1|`` at most 1e-15, both evaluated exactly (mpmath) from the float64 entries, so the
-  test's own rounding does not count.
+  ``|det R - 1|`` at most 1e-15, both evaluated exactly from the float64 entries (error-free
+  products and ``math.fsum``), so the test's own rounding does not count. Besides hypothesis's
+  examples, a seeded sweep of 1000 general-position inputs per producer looks for the rare
+  worst roundings.
 * ``EXPM_TOL = 1e-14``: Rodrigues (2e-15) against ``scipy.linalg.expm`` (Pade with scaling and
   squaring), measured within 2.8e-15 of mpmath over 3000 rotations incl. theta near 0 and pi.
 * ``SIGN_TOL = 4e-15``: ``quat_to_matrix(q)`` and ``quat_to_matrix(-q)`` are each within 2e-15
@@ -32,9 +34,9 @@ Tolerances (all absolute unless said otherwise)
 
 from __future__ import annotations
 
+import math
 import warnings
 
-import mpmath
 import numpy as np
 import pytest
 import scipy.linalg
@@ -163,23 +165,44 @@ def angle_difference(a, b):
     return np.abs(np.arctan2(np.sin(d), np.cos(d)))
 
 
-@mpmath.workdps(40)
+def _split(a):
+    """Veltkamp split ``a = hi + lo`` (exact), each half with at most 26 significant bits, so
+    that products of halves are exact in float64."""
+    c = 134217729.0 * a  # 2**27 + 1
+    hi = c - (c - a)
+    return np.stack([hi, a - hi], axis=-1)
+
+
+def _exact_products(*factors):
+    """Terms (trailing axis) that sum exactly to the product of the factors (|entries| <= ~1)."""
+    terms = factors[0][..., None]
+    for f in factors[1:]:
+        halves = _split(terms)[..., :, :, None] * _split(f)[..., None, None, :]
+        terms = halves.reshape(halves.shape[:-3] + (-1,))
+    return terms
+
+
 def rotation_defects(R):
-    """Largest ``|(R R^T - I)_ij|`` and ``|det R - 1|`` over a batch, exact from the floats."""
-    worst_gram = worst_det = mpmath.mpf(0)
-    for m in np.asarray(R, dtype=np.float64).reshape(-1, 3, 3):
-        a = [[mpmath.mpf(float(x)) for x in row] for row in m]
-        for i in range(3):
-            for j in range(i, 3):
-                g = mpmath.fsum(a[i][k] * a[j][k] for k in range(3)) - (1 if i == j else 0)
-                worst_gram = max(worst_gram, abs(g))
-        det = (
-            a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
-            - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
-            + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
-        )
-        worst_det = max(worst_det, abs(det - 1))
-    return float(worst_gram), float(worst_det)
+    """Largest ``|(R R^T - I)_ij|`` and ``|det R - 1|`` over a batch, exact from the floats.
+
+    Every product of entries is split into partial products that float64 holds exactly, and
+    ``math.fsum`` adds them (and the -1) with a single rounding, so the test's own arithmetic
+    adds nothing to the defect it measures.
+    """
+    R = np.asarray(R, dtype=np.float64).reshape(-1, 3, 3)
+    i, j = np.triu_indices(3)
+    gram = _exact_products(R[:, i, :], R[:, j, :]).reshape(len(R), len(i), -1)
+    minus_one = -np.eye(3)[i, j]
+    worst_gram = max(
+        abs(math.fsum([*terms, m])) for row in gram for terms, m in zip(row, minus_one, strict=True)
+    )
+    perms = [(0, 1, 2, 1), (1, 2, 0, 1), (2, 0, 1, 1), (0, 2, 1, -1), (2, 1, 0, -1), (1, 0, 2, -1)]
+    det_terms = np.concatenate(
+        [sign * _exact_products(R[:, 0, a], R[:, 1, b], R[:, 2, c]) for a, b, c, sign in perms],
+        axis=-1,
+    )
+    worst_det = max(abs(math.fsum([*terms, -1.0])) for terms in det_terms)
+    return worst_gram, worst_det
 
 
 def assert_rotation(R, context=""):
@@ -410,6 +433,29 @@ def test_produced_matrices_are_rotations(name, data):
     R = produce(*args)
     assert_rotation(R, f"{name}(*{[np.asarray(a).tolist() for a in args]})")
     assert np.all(sc.is_rotation_matrix(R))
+
+
+_SWEEP_RNG = np.random.default_rng(2024)
+_SWEEP_M = Rotation.random(1000, rng=_SWEEP_RNG).as_matrix()
+_SWEEP_ARGS = {
+    "rotvec_to_matrix": (Rotation.random(1000, rng=_SWEEP_RNG).as_rotvec(),),
+    "axis_angle_to_matrix": (_SWEEP_RNG.normal(size=(1000, 3)), _SWEEP_RNG.uniform(-PI, PI, 1000)),
+    "quat_to_matrix": (_SWEEP_RNG.normal(size=(1000, 4)),),
+    "euler_zyx_to_matrix": tuple(_SWEEP_RNG.uniform(-PI, PI, (3, 1000)) * [[1], [0.5], [1]]),
+    "rotx": (_SWEEP_RNG.uniform(-PI, PI, 1000),),
+    "roty": (_SWEEP_RNG.uniform(-PI, PI, 1000),),
+    "rotz": (_SWEEP_RNG.uniform(-PI, PI, 1000),),
+    "project_to_rotation": (_SWEEP_M @ _symmetric_positive(_SWEEP_M, 0.1, 5),),
+}
+
+
+@pytest.mark.parametrize("name", list(PRODUCERS))
+def test_produced_matrices_are_rotations_sweep(name):
+    args = _SWEEP_ARGS[name]
+    R = PRODUCERS[name][1](*args)
+    if max(rotation_defects(R)) > ORTHO_TOL:  # name the first offending input
+        for k in range(len(R)):
+            assert_rotation(R[k], f"{name}(*{[np.asarray(a)[k].tolist() for a in args]})")
 
 
 @given(matrices, st.floats(-6.0, -1.0).map(lambda e: 10.0**e), st.integers(0, 2**32 - 1))

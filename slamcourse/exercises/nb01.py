@@ -77,7 +77,7 @@ def sympy_answer(value, symbols, what: str):
         raise NotYetRight(f"{what} contains symbols the task does not define: "
                           f"{', '.join(unknown)}",
                           f"use only {', '.join(sorted(by_name))}")
-    return expr.subs({s: by_name[s.name] for s in expr.free_symbols}, simultaneous=True)
+    return expr.xreplace({s: by_name[s.name] for s in expr.free_symbols})
 
 
 # --- 01.1 -------------------------------------------------------------------------------------

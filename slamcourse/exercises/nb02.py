@@ -38,13 +38,48 @@ EULER_SAMPLES = [(0.3, -0.7, 1.1), (-2.0, 0.4, 2.5), (1.2, 1.3, -0.6)]
 
 def _numeric(expr, symbols, values) -> np.ndarray:
     """A sympy matrix evaluated at ``symbols = values``, as a float array."""
-    return np.array(expr.subs(dict(zip(symbols, values, strict=True))).evalf(), dtype=float)
+    import sympy as sp
+
+    numbers = {s: sp.Float(v) for s, v in zip(symbols, values, strict=True)}
+    return np.array(expr.xreplace(numbers).evalf(), dtype=float)
 
 
 def _euler_symbols():
     import sympy as sp
 
     return sp.symbols("yaw pitch roll", real=True)
+
+
+def vanishes(expr, angles) -> bool:
+    r"""True if the sympy expression (or matrix) ``expr`` is zero for all values of ``angles``.
+
+    Each :math:`\sin\alpha, \cos\alpha` becomes a pair of symbols :math:`s, c`, the result is
+    expanded into a polynomial and reduced modulo :math:`s^2 + c^2 - 1` (these polynomials form
+    a Groebner basis, so the remainder is zero exactly when the expression vanishes on the unit
+    circles). That is exact and fast where ``sp.simplify`` of a 3x3 product of rotations takes
+    seconds; an expression with other functions of the angles (``sin(2 a)``, ``tan a``) goes to
+    ``sp.trigsimp``.
+    """
+    import sympy as sp
+
+    terms = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
+    sines = sp.symbols(f"s0:{len(angles)}")
+    cosines = sp.symbols(f"c0:{len(angles)}")
+    to_polynomial = {}
+    for a, s, c in zip(angles, sines, cosines, strict=True):
+        to_polynomial[sp.sin(a)], to_polynomial[sp.cos(a)] = s, c
+    circles = [s**2 + c**2 - 1 for s, c in zip(sines, cosines, strict=True)]
+    for term in terms:
+        poly = sp.expand(sp.sympify(term).subs(to_polynomial))
+        if poly == 0:
+            continue
+        if poly.has(*angles):
+            if sp.trigsimp(sp.expand(term)) != 0:
+                return False
+            continue
+        if sp.reduced(poly, circles, *sines, *cosines)[1] != 0:
+            return False
+    return True
 
 
 def _diagnose_rotation(R, symbols) -> None:
@@ -94,14 +129,14 @@ def check_euler_product_is_rotation(answer):
         Mistake(R_num @ R_num, "gram is R R, not R^T R", "transpose the first factor: R.T * R"),
         Mistake(R_num + R_num.T, "gram is R + R^T, not R^T R", "multiply: R.T * R"),
     ], "gram at the first sample angles", tol=1e-12)
-    if sp.trigsimp(sp.expand(gram - sp.eye(3))) != sp.zeros(3, 3):
+    if not vanishes(gram - sp.eye(3), symbols):
         raise NotYetRight("gram equals I at sample angles but sympy cannot show it is I for all "
                           "angles", "simplify it: sp.simplify(R.T * R)")
     det_num = float(_numeric(det, symbols, EULER_SAMPLES[0]).reshape(-1)[0])
     if len(det) != 1 or not math.isclose(det_num, 1.0, abs_tol=1e-12):
         raise NotYetRight(f"det should be the number det R = 1, got {fmt(det_num)} at the first "
                           "sample angles", "det = R.det()")
-    if sp.trigsimp(sp.expand(det[0] - 1)) != 0:
+    if not vanishes(det[0] - 1, symbols):
         raise NotYetRight("det equals 1 at sample angles but sympy cannot show it is 1 for all "
                           "angles", "simplify it: sp.simplify(R.det())")
 
@@ -151,13 +186,14 @@ def check_camera_points_in_world(answer):
 
 # --- 02.3 -------------------------------------------------------------------------------------
 
-#: (R, t): identity, pure translation, a quarter turn, a half turn (theta = pi), generic.
+#: (R, t): a generic transform first (every mistake shows there), then the identity, a pure
+#: translation, a quarter turn and a half turn (theta = pi).
 TRANSFORMS = [
+    (rotvec_to_matrix([0.4, -1.1, 0.7]), [0.3, -0.8, 1.5]),
     (np.eye(3), [0.0, 0.0, 0.0]),
     (np.eye(3), [1.0, -2.0, 3.0]),
-    (rotz(math.pi / 2), [1.0, 0.5, 0.0]),
-    (rotx(math.pi), [0.0, 2.0, -1.0]),
-    (rotvec_to_matrix([0.4, -1.1, 0.7]), [0.3, -0.8, 1.5]),
+    (rotz(math.pi / 2), [1.0, 0.5, 2.0]),
+    (rotx(math.pi), [0.5, 2.0, -1.0]),
 ]
 
 
