@@ -331,7 +331,7 @@ def goal_misses(timings: dict, memory: dict) -> list[str]:
 
 
 def machine() -> str:
-    """One line about the machine and the versions."""
+    """One line about the machine, the versions and the load (other processes skew timings)."""
     cpu = platform.processor() or "unknown CPU"
     if os.path.exists("/proc/cpuinfo"):
         with open("/proc/cpuinfo") as f:
@@ -339,15 +339,17 @@ def machine() -> str:
                 (ln.split(":", 1)[1].strip() for ln in f if ln.startswith("model name")), cpu
             )
     threads = os.environ.get("OPENBLAS_NUM_THREADS", "unset")
+    load = f"{os.getloadavg()[0]:.1f}" if hasattr(os, "getloadavg") else "unknown"
     return (
         f"{cpu}, {os.cpu_count()} logical cores; Python {platform.python_version()}, "
         f"numpy {np.__version__}, scipy {scipy.__version__}, slamcourse {sc.__version__}; "
-        f"OPENBLAS_NUM_THREADS={threads}"
+        f"OPENBLAS_NUM_THREADS={threads}; load average (1 min) {load}"
     )
 
 
 def run(sizes, cases=CASES, repeats=5, min_time=0.05, markdown=False, out=sys.stdout) -> dict:
     """Time every case at every size, measure memory at N = 1e6, print the tables."""
+    print(f"Machine: {machine()}\n", file=out, flush=True)
     timings, memory = {}, {}
     for n in sizes:
         data = make_data(n)
@@ -370,7 +372,6 @@ def run(sizes, cases=CASES, repeats=5, min_time=0.05, markdown=False, out=sys.st
         for n in sizes
         for t in [timings[case, n]]
     ]
-    print(f"Machine: {machine()}\n", file=out)
     print(format_table(header, rows, markdown), file=out)
     if memory:
         header = ["conversion (N = 1e6)", "input + output", "slamcourse peak"]
@@ -384,6 +385,8 @@ def run(sizes, cases=CASES, repeats=5, min_time=0.05, markdown=False, out=sys.st
     print("\nGoals missed:" if misses else "\nAll goals met.", file=out)
     for miss in misses:
         print(f"- {miss}", file=out)
+    if hasattr(os, "getloadavg"):
+        print(f"\nLoad average (1 min) at the end: {os.getloadavg()[0]:.1f}", file=out)
     return {"timings": timings, "memory": memory, "misses": misses}
 
 

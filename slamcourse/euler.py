@@ -43,12 +43,11 @@ def _euler_zyx_to_matrix_rows(yaw, pitch, roll):
     cp, sp = np.cos(pitch), np.sin(pitch)
     cr, sr = np.cos(roll), np.sin(roll)
     spsr, spcr = sp * sr, sp * cr
-    rows = [
-        cy * cp, cy * spsr - sy * cr, cy * spcr + sy * sr,
-        sy * cp, sy * spsr + cy * cr, sy * spcr - cy * sr,
-        -sp, cp * sr, cp * cr,
-    ]  # fmt: skip
-    return np.stack(rows, axis=1).reshape(-1, 3, 3)
+    R = np.empty((3, 3, len(yaw)))  # entry by entry, each a contiguous row of n values
+    R[0, 0], R[0, 1], R[0, 2] = cy * cp, cy * spsr - sy * cr, cy * spcr + sy * sr
+    R[1, 0], R[1, 1], R[1, 2] = sy * cp, sy * spsr + cy * cr, sy * spcr - cy * sr
+    R[2, 0], R[2, 1], R[2, 2] = -sp, cp * sr, cp * cr
+    return np.moveaxis(R, 2, 0)  # a (n, 3, 3) view; blockwise copies it into place
 
 
 def _without_minus_pi(angle):

@@ -44,7 +44,8 @@ VIEW = (20.0, -110.0)
 #: Slider limits in degrees: yaw and roll in [-180, 180], pitch in [-90, 90].
 SLIDER_LIMITS = {"yaw": (-180.0, 180.0), "pitch": (-90.0, 90.0), "roll": (-180.0, 180.0)}
 
-_E = np.eye(3)
+#: The hat matrices of the coordinate axes, e_x^, e_y^, e_z^ (the generators of rotx, roty, rotz).
+_AXIS_HATS = hat(np.eye(3))
 
 
 def euler_zyx_jacobian(yaw, pitch, roll):
@@ -81,7 +82,7 @@ def euler_zyx_jacobian(yaw, pitch, roll):
     pitch = as_array(pitch, "pitch")
     roll = as_array(roll, "roll")
     Rz, Ry, Rx = rotz(yaw), roty(pitch), rotx(roll)
-    e_x, e_y, e_z = hat(_E[0]), hat(_E[1]), hat(_E[2])
+    e_x, e_y, e_z = _AXIS_HATS
     columns = [e_z @ Rz @ Ry @ Rx, Rz @ e_y @ Ry @ Rx, Rz @ Ry @ e_x @ Rx]
     batch = np.broadcast_shapes(*(c.shape[:-2] for c in columns))
     flat = [np.broadcast_to(c, batch + (3, 3)).reshape(batch + (9,)) for c in columns]

@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._validation import as_array, check_positive
+from .rotation import rotx, roty, rotz
 
 #: Colours of a frame's x, y and z axes.
 AXIS_COLORS = ("red", "green", "blue")
@@ -384,17 +385,9 @@ def plot_unit_sphere(ax, n_lines=12, color="0.8", **wire_kwargs):
     return ax.plot_wireframe(x, y, z, rstride=4, cstride=4, color=color, **wire_kwargs)
 
 
-def _elementary(axis: int, angle: float) -> np.ndarray:
-    """The rotation by ``angle`` about coordinate axis ``axis`` (0, 1, 2 for x, y, z)."""
-    c, s = np.cos(angle), np.sin(angle)
-    i, j = (axis + 1) % 3, (axis + 2) % 3  # cyclic, so that Ry has +sin at (0, 2)
-    R = np.eye(3)
-    R[i, i], R[i, j], R[j, i], R[j, j] = c, -s, s, c
-    return R
-
-
-#: The gimbal's rings, outermost first: (name, rotation axis, the ring's plane in its own frame).
-_GIMBAL_RINGS = (("yaw", 2, (1, 2)), ("pitch", 1, (0, 1)), ("roll", 0, (0, 2)))
+#: The gimbal's rings, outermost first: (name, elementary rotation, its axis, the ring's plane
+#: in its own frame: the axis and the next ring's axis).
+_GIMBAL_RINGS = (("yaw", rotz, 2, (1, 2)), ("pitch", roty, 1, (0, 1)), ("roll", rotx, 0, (0, 2)))
 
 
 def plot_gimbal(ax, yaw, pitch, roll, radii=(1.0, 0.82, 0.64), body_length=0.45):
@@ -431,8 +424,10 @@ def plot_gimbal(ax, yaw, pitch, roll, radii=(1.0, 0.82, 0.64), body_length=0.45)
     artists = {}
     angles = as_array([yaw, pitch, roll], "yaw, pitch, roll", (3,))
     radii = as_array(radii, "radii", (3,))
-    for (name, axis, plane), angle, radius in zip(_GIMBAL_RINGS, angles, radii, strict=True):
-        frame = frame @ _elementary(axis, angle)
+    for (name, rotation, axis, plane), angle, radius in zip(
+        _GIMBAL_RINGS, angles, radii, strict=True
+    ):
+        frame = frame @ rotation(angle)
         circle = np.zeros((len(s), 3))
         circle[:, plane[0]], circle[:, plane[1]] = radius * np.cos(s), radius * np.sin(s)
         color = AXIS_COLORS[axis]

@@ -25,12 +25,14 @@ because its squared norm overflows. Both are ``ValueError``.
 from __future__ import annotations
 
 import math
+import warnings
+from functools import partial
 
 import numpy as np
 
 from ._blocks import blockwise
-from ._validation import as_array
-from .euler import LOCK_TOL, matrix_to_euler_zyx
+from ._validation import as_array, check_positive
+from .euler import LOCK_TOL, GimbalLockWarning, _matrix_to_euler_zyx_rows
 from .rotation import ROTATION_TOL, as_rotation_matrix
 
 #: Smallest accepted quaternion norm, :math:`\sqrt{\text{smallest normal float64}}` (1.5e-154):
@@ -98,6 +100,15 @@ def _columns(*cols) -> np.ndarray:
     return out.T
 
 
+def _scalar_and_vector(s, factor, v):
+    """The quaternions ``[s, factor * v]`` for (n,) arrays ``s``, ``factor`` and (n, 3) ``v``,
+    written component-major like :func:`_columns`."""
+    q = np.empty((4, s.shape[0]))
+    q[0] = s
+    np.multiply(factor, v.T, out=q[1:])
+    return q.T
+
+
 def _dot(a, b):
     """Row-wise dot product of (n, 3) arrays: :math:`a^T b`."""
     return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
@@ -162,25 +173,30 @@ def _quat_to_matrix_rows(q, norm2):
     return R.transpose(2, 0, 1)
 
 
-def _norm_and_direction(v):
-    """Row-wise :math:`|v|` and :math:`v / |v|` of (n, 3) arrays (0 and 0 for ``v = 0``).
+def _norm3(v):
+    r"""Row-wise :math:`|v| = \sqrt{v^T v}` of (n, 3) arrays, also for vectors whose squares
+    underflow or overflow (a rotation by 1e-300 rad keeps its angle and axis).
 
-    ``v`` is first divided by its largest component, so that the squares in the norm neither
-    overflow nor underflow: tiny vectors (a rotation by 1e-300 rad) keep their direction.
+    Only in that rare case is ``v`` first divided by its largest component.
     """
+    with np.errstate(over="ignore"):  # an overflow gives inf, caught by the test below
+        norm = np.sqrt(_dot(v, v))
+    if np.all((norm >= MIN_NORM) & (norm <= MAX_NORM)):
+        return norm
     largest = np.maximum(np.maximum(np.abs(v[:, 0]), np.abs(v[:, 1])), np.abs(v[:, 2]))
     u = v / np.where(largest > 0.0, largest, 1.0)[:, None]
-    norm_u = np.sqrt(_dot(u, u))  # in [1, sqrt(3)] unless v = 0
-    return largest * norm_u, u / np.maximum(norm_u, 1.0)[:, None]
+    return largest * np.sqrt(_dot(u, u))
 
 
 def _quat_to_axis_angle_rows(q):
     r"""Kernel: unit axis and angle in [0, pi]: :math:`\theta = 2 \operatorname{atan2}(|v|, w)`
     after flipping to ``w >= 0``, :math:`n = v / |v|` (``DEFAULT_AXIS`` when ``v = 0``)."""
     q = _first_component_positive(q)
-    norm_v, n = _norm_and_direction(q[:, 1:])
+    v = q[:, 1:]
+    norm_v = _norm3(v)
     angle = 2.0 * np.arctan2(norm_v, q[:, 0])
-    axis = np.where((norm_v > 0.0)[:, None], n, DEFAULT_AXIS)
+    has_axis = norm_v > 0.0
+    axis = np.where(has_axis[:, None], v / np.where(has_axis, norm_v, 1.0)[:, None], DEFAULT_AXIS)
     return axis, angle
 
 
@@ -199,15 +215,16 @@ def _rotvec_to_quat_rows(v):
     half = 0.5 * theta
     small = theta < TAYLOR_THRESHOLD
     ratio = np.where(small, 0.5 - theta2 / 48.0, np.sin(half) / np.where(small, 1.0, theta))
-    return _columns(np.cos(half), *(ratio * v.T))
+    return _scalar_and_vector(np.cos(half), ratio, v)
 
 
 def _axis_angle_to_quat_rows(axis, angle):
-    r"""Kernel: :math:`q = [\cos(\theta/2),\; n \sin(\theta/2)]` with ``n = axis / |axis|``
-    (a zero axis, allowed with the angle 0, gives ``n = 0``)."""
-    _, n = _norm_and_direction(axis)
+    r"""Kernel: :math:`q = [\cos(\theta/2),\; \frac{\sin(\theta/2)}{|a|} a]` for axes ``a``, so
+    that ``n = a / |a|`` (a zero axis, allowed with the angle 0, gives ``[1, 0, 0, 0]``)."""
+    norm = _norm3(axis)
     half = 0.5 * angle
-    return _columns(np.cos(half), *(np.sin(half) * n.T))
+    factor = np.sin(half) / np.where(norm > 0.0, norm, 1.0)
+    return _scalar_and_vector(np.cos(half), factor, axis)
 
 
 def _matrix_to_quat_rows(R):
@@ -230,19 +247,22 @@ def _matrix_to_quat_rows(R):
     textbook formula (divide by :math:`4w`) fails.
     """
     (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R.transpose(1, 2, 0)
-    K = np.empty((R.shape[0], 4, 4))
-    K[:, 0, 0] = 1.0 + r00 + r11 + r22
-    K[:, 1, 1] = 1.0 + r00 - r11 - r22
-    K[:, 2, 2] = 1.0 - r00 + r11 - r22
-    K[:, 3, 3] = 1.0 - r00 - r11 + r22
-    K[:, 0, 1] = K[:, 1, 0] = r21 - r12
-    K[:, 0, 2] = K[:, 2, 0] = r02 - r20
-    K[:, 0, 3] = K[:, 3, 0] = r10 - r01
-    K[:, 1, 2] = K[:, 2, 1] = r01 + r10
-    K[:, 1, 3] = K[:, 3, 1] = r02 + r20
-    K[:, 2, 3] = K[:, 3, 2] = r12 + r21
-    largest = np.argmax(np.diagonal(K, axis1=1, axis2=2), axis=1)
-    row = K[np.arange(R.shape[0]), largest]
+    K = np.empty((4, 4, R.shape[0]))  # entry-major, like _columns
+    K[0, 0] = 1.0 + r00 + r11 + r22
+    K[1, 1] = 1.0 + r00 - r11 - r22
+    K[2, 2] = 1.0 - r00 + r11 - r22
+    K[3, 3] = 1.0 - r00 - r11 + r22
+    K[0, 1] = K[1, 0] = r21 - r12
+    K[0, 2] = K[2, 0] = r02 - r20
+    K[0, 3] = K[3, 0] = r10 - r01
+    K[1, 2] = K[2, 1] = r01 + r10
+    K[1, 3] = K[3, 1] = r02 + r20
+    K[2, 3] = K[3, 2] = r12 + r21
+    # the row with the largest diagonal entry: the larger of (w, x) against the larger of (y, z)
+    ww, xx, yy, zz = K[0, 0], K[1, 1], K[2, 2], K[3, 3]
+    row_wx = np.where(ww >= xx, K[0], K[1])
+    row_yz = np.where(yy >= zz, K[2], K[3])
+    row = np.where(np.maximum(ww, xx) >= np.maximum(yy, zz), row_wx, row_yz).T
     return _first_component_positive(row) / np.sqrt(_squared_norm(row))[:, None]
 
 
@@ -258,6 +278,12 @@ def _euler_zyx_to_quat_rows(yaw, pitch, roll):
         cy * sp * cr + sy * cp * sr,
         sy * cp * cr - cy * sp * sr,
     )
+
+
+def _quat_to_euler_zyx_rows(q, norm2, lock_tol):
+    """Kernel: (yaw, pitch, roll, locked) by the extraction of :mod:`slamcourse.euler` applied to
+    the rotation matrix of each quaternion."""
+    return _matrix_to_euler_zyx_rows(_quat_to_matrix_rows(q, norm2), lock_tol)
 
 
 def _slerp_rows(q0, q1, t):
@@ -459,7 +485,8 @@ def axis_angle_to_quat(axis, angle):
     """
     axis = as_array(axis, "axis", (3,))
     angle = as_array(angle, "angle")
-    bad = ~np.any(axis != 0.0, axis=-1) & (angle != 0.0)
+    zero_axis = (axis[..., 0] == 0.0) & (axis[..., 1] == 0.0) & (axis[..., 2] == 0.0)
+    bad = zero_axis & (angle != 0.0)
     if np.any(bad):
         index = tuple(int(i) for i in np.argwhere(bad)[0])
         where = f" (first at index {index})" if index else ""
@@ -683,9 +710,10 @@ def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
     r"""Intrinsic Z-Y-X Euler angles (yaw, pitch, roll) of quaternions.
 
     The angles are those of :func:`slamcourse.matrix_to_euler_zyx` applied to
-    ``quat_to_matrix(q)``: one consistent extraction for both, with the same ranges and the
-    same gimbal-lock handling (roll = 0 and a :class:`slamcourse.GimbalLockWarning` at
-    pitch = ±90°). Any non-zero scale of ``q`` gives the same angles.
+    ``quat_to_matrix(q)``: one consistent extraction for both (the same kernel, run block by
+    block on the matrix of each quaternion), with the same ranges and the same gimbal-lock
+    handling (roll = 0 and a :class:`slamcourse.GimbalLockWarning` at pitch = ±90°). Any
+    non-zero scale of ``q`` gives the same angles.
 
     Parameters
     ----------
@@ -714,7 +742,19 @@ def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
     GimbalLockWarning
         If any quaternion is at the lock.
     """
-    return matrix_to_euler_zyx(quat_to_matrix(q), lock_tol=lock_tol)
+    q, norm2 = _as_quat(q, "q")
+    kernel = partial(_quat_to_euler_zyx_rows, lock_tol=check_positive(lock_tol, "lock_tol"))
+    yaw, pitch, roll, locked = blockwise(kernel, [(q, 1), (norm2, 0)], [(), (), (), ()])
+    n_locked = np.count_nonzero(locked)
+    if n_locked:
+        warnings.warn(
+            f"{n_locked} of {np.size(locked)} quaternions at gimbal lock (cos(pitch) < lock_tol = "
+            f"{lock_tol:g}): roll set to 0, yaw carries yaw - roll (pitch = +90 deg) or "
+            "yaw + roll (pitch = -90 deg)",
+            GimbalLockWarning,
+            stacklevel=2,
+        )
+    return yaw, pitch, roll
 
 
 def quat_slerp(q0, q1, t):

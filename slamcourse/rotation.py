@@ -97,22 +97,19 @@ def _orthogonality_and_det_rows(R):
     With columns :math:`c_0, c_1, c_2` the Gram matrix :math:`R^T R` has entries
     :math:`c_i \cdot c_j`; the determinant is the triple product :math:`c_0 \cdot (c_1 \times c_2)`.
     """
-    c0, c1, c2 = R[:, :, 0], R[:, :, 1], R[:, :, 2]
+    c0, c1, c2 = ((R[:, 0, j], R[:, 1, j], R[:, 2, j]) for j in range(3))
 
     def dot(a, b):
-        return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
+        return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
     e00, e11, e22 = dot(c0, c0) - 1.0, dot(c1, c1) - 1.0, dot(c2, c2) - 1.0
     e01, e02, e12 = dot(c0, c1), dot(c0, c2), dot(c1, c2)
     off_diagonal = e01 * e01 + e02 * e02 + e12 * e12
     residual = np.sqrt(e00 * e00 + e11 * e11 + e22 * e22 + 2.0 * off_diagonal)
-    cross = np.stack(
-        [
-            c1[:, 1] * c2[:, 2] - c1[:, 2] * c2[:, 1],
-            c1[:, 2] * c2[:, 0] - c1[:, 0] * c2[:, 2],
-            c1[:, 0] * c2[:, 1] - c1[:, 1] * c2[:, 0],
-        ],
-        axis=1,
+    cross = (
+        c1[1] * c2[2] - c1[2] * c2[1],
+        c1[2] * c2[0] - c1[0] * c2[2],
+        c1[0] * c2[1] - c1[1] * c2[0],
     )
     return residual, dot(c0, cross)
 
@@ -134,11 +131,13 @@ def _rotation_failure(R: np.ndarray, tol: float) -> str | None:
             f"expected a rotation matrix (R^T R = I), got ||R^T R - I||_F = {residual[worst]:.3g}"
             f" > tol = {tol:g}{_index_text(worst)} (det = {det[worst]:.6g})"
         )
-    flipped = np.unravel_index(np.argmin(det), det.shape)
-    if det[flipped] < 0:
+    reflections = det < 0
+    if np.any(reflections):
+        first = np.unravel_index(np.argmax(reflections), det.shape)
+        count = f" ({np.count_nonzero(reflections)} of {det.size})" if det.ndim else ""
         return (
-            f"expected a rotation matrix (det R = +1), got det R = {det[flipped]:.6g}: "
-            f"a reflection{_index_text(flipped)}"
+            f"expected a rotation matrix (det R = +1), got det R = {det[first]:.6g}: "
+            f"a reflection{_index_text(first)}{count}"
         )
     return None
 
@@ -171,8 +170,8 @@ def as_rotation_matrix(R, name: str = "R", tol: float = ROTATION_TOL) -> np.ndar
     ------
     ValueError
         Naming ``name``, the failed property and by how much: the shape, the first non-finite
-        value, the largest :math:`\lVert R^T R - I \rVert_F` of the batch, or the determinant
-        of a reflection, with the index of the matrix in a batch.
+        value, the largest :math:`\lVert R^T R - I \rVert_F` of the batch (with its index), or
+        the determinant of the first reflection (with its index and how many there are).
     """
     R = as_array(R, name, (3, 3))
     tol = check_positive(tol, "tol")

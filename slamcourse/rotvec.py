@@ -74,17 +74,17 @@ def _half_angle_to_matrix_rows(w, u):
     x, y, z = u
     ww, xx, yy, zz = w * w, x * x, y * y, z * z
     k = 2.0 / (ww + xx + yy + zz)
-    R = np.empty((len(w), 3, 3))
+    R = np.empty((3, 3, len(w)))  # entry by entry, each a contiguous row of n values
     for i, (ui2, others) in enumerate([(xx, yy + zz), (yy, xx + zz), (zz, xx + yy)]):
         near, far = k * (ww + ui2), k * others
-        R[:, i, i] = np.where(near < far, near - 1.0, 1.0 - far)
+        R[i, i] = np.where(near < far, near - 1.0, 1.0 - far)
     kx, ky, kz = k * x, k * y, k * z
     kxy, kxz, kyz = kx * y, kx * z, ky * z
     kwx, kwy, kwz = kx * w, ky * w, kz * w
-    R[:, 0, 1], R[:, 1, 0] = kxy - kwz, kxy + kwz
-    R[:, 0, 2], R[:, 2, 0] = kxz + kwy, kxz - kwy
-    R[:, 1, 2], R[:, 2, 1] = kyz - kwx, kyz + kwx
-    return R
+    R[0, 1], R[1, 0] = kxy - kwz, kxy + kwz
+    R[0, 2], R[2, 0] = kxz + kwy, kxz - kwy
+    R[1, 2], R[2, 1] = kyz - kwx, kyz + kwx
+    return np.moveaxis(R, 2, 0)  # a (n, 3, 3) view; blockwise copies it into place
 
 
 def _rotvec_to_matrix_rows(v):
@@ -166,13 +166,13 @@ def _matrix_to_axis_angle_columns(R):
 def _matrix_to_axis_angle_rows(R):
     """Kernel: (axis (n, 3), angle (n,)) of rotation matrices ``R`` (n, 3, 3)."""
     axis, angle = _matrix_to_axis_angle_columns(R)
-    return np.stack(axis, axis=1), angle
+    return np.array(axis).T, angle
 
 
 def _matrix_to_rotvec_rows(R):
     """Kernel: the rotation vector ``θ n`` (n, 3) of rotation matrices ``R`` (n, 3, 3)."""
     axis, angle = _matrix_to_axis_angle_columns(R)
-    return np.stack([c * angle for c in axis], axis=1)
+    return np.array([c * angle for c in axis]).T
 
 
 def rotvec_to_matrix(v):

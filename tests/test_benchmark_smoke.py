@@ -35,10 +35,10 @@ def test_disagreeing_implementations_are_caught(bench):
 
 
 def test_memory_is_measured_relative_to_input_and_output(bench):
-    data = bench.make_data(1000)
+    data = bench.make_data(100)
     case = next(c for c in bench.CASES if c.name == "quat -> matrix")
     m = bench.memory_case(case, data)
-    assert m["in_out_mb"] == pytest.approx((1000 * 4 + 1000 * 9) * 8 / 2**20)
+    assert m["in_out_mb"] == pytest.approx(100 * (4 + 9) * 8 / 2**20)
     assert m["slamcourse"] >= 1.0  # the output alone is allocated during the call
     peak, out = bench.peak_memory(np.ones, ((1000, 3),))
     assert out == 24_000 and peak >= 24_000

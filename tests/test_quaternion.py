@@ -19,8 +19,11 @@ import slamcourse as sc
 from slamcourse import quaternion as quat
 from slamcourse._blocks import BLOCK_ROWS
 
+# no function may warn about overflow, underflow or 0/0 in its own arithmetic
+pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
+
 EPS = np.finfo(float).eps
-ONE, I, J, K = np.eye(4)  # the basis quaternions 1, i, j, k as [w, x, y, z]
+ONE, QI, QJ, QK = np.eye(4)  # the basis quaternions 1, i, j, k as [w, x, y, z]
 S = np.sqrt(0.5)
 
 rng = np.random.default_rng(20240205)
@@ -55,10 +58,10 @@ def assert_same_rotation_quat(got, want, atol=4 * EPS):
 @pytest.mark.parametrize(
     ("a", "b", "product"),
     [
-        (I, J, K), (J, K, I), (K, I, J),
-        (J, I, -K), (K, J, -I), (I, K, -J),
-        (I, I, -ONE), (J, J, -ONE), (K, K, -ONE),
-        (ONE, I, I), (J, ONE, J),
+        (QI, QJ, QK), (QJ, QK, QI), (QK, QI, QJ),
+        (QJ, QI, -QK), (QK, QJ, -QI), (QI, QK, -QJ),
+        (QI, QI, -ONE), (QJ, QJ, -ONE), (QK, QK, -ONE),
+        (ONE, QI, QI), (QJ, ONE, QJ),
     ],
 )  # fmt: skip
 def test_multiplication_table(a, b, product):
@@ -66,7 +69,7 @@ def test_multiplication_table(a, b, product):
 
 
 def test_ijk_is_minus_one():
-    np.testing.assert_array_equal(sc.quat_multiply(sc.quat_multiply(I, J), K), -ONE)
+    np.testing.assert_array_equal(sc.quat_multiply(sc.quat_multiply(QI, QJ), QK), -ONE)
 
 
 def test_product_by_hand():
@@ -276,8 +279,10 @@ def test_rotvec_to_quat_is_continuous_at_the_taylor_threshold():
 
 def test_rotvec_and_axis_angle_give_one_quaternion():
     axis, angle = as_unit(rng.normal(size=(30, 3))), rng.uniform(-7, 7, 30)
-    np.testing.assert_allclose(sc.rotvec_to_quat(angle[:, None] * axis),
-                               sc.axis_angle_to_quat(axis, angle), rtol=0, atol=4 * EPS)  # fmt: skip
+    np.testing.assert_allclose(
+        sc.rotvec_to_quat(angle[:, None] * axis), sc.axis_angle_to_quat(axis, angle),
+        rtol=0, atol=4 * EPS,
+    )  # fmt: skip
 
 
 # ---------------------------------------------------------------------------------------------
@@ -311,9 +316,9 @@ def test_quat_to_matrix_columns_are_the_rotated_basis():
     ("R", "q"),
     [
         (np.eye(3), ONE),
-        (np.diag([1.0, -1.0, -1.0]), I),
-        (np.diag([-1.0, 1.0, -1.0]), J),
-        (np.diag([-1.0, -1.0, 1.0]), K),
+        (np.diag([1.0, -1.0, -1.0]), QI),
+        (np.diag([-1.0, 1.0, -1.0]), QJ),
+        (np.diag([-1.0, -1.0, 1.0]), QK),
         (np.roll(np.eye(3), 1, axis=0), [0.5, 0.5, 0.5, 0.5]),
         ([[0.0, 1, 0], [1, 0, 0], [0, 0, -1]], [0, S, S, 0]),  # 180 degrees about (1, 1, 0)
         ([[0.0, -1, 0], [-1, 0, 0], [0, 0, -1]], [0, S, -S, 0]),  # first non-zero positive
@@ -387,7 +392,7 @@ def test_quat_to_euler_zyx_round_trip_and_ranges():
 
 def test_quat_to_euler_zyx_at_gimbal_lock():
     q = sc.euler_zyx_to_quat([0.7, 0.7], [np.pi / 2, -np.pi / 2], [0.2, 0.2])
-    with pytest.warns(sc.GimbalLockWarning, match="2 of 2 matrices at gimbal lock"):
+    with pytest.warns(sc.GimbalLockWarning, match="2 of 2 quaternions at gimbal lock"):
         yaw, pitch, roll = sc.quat_to_euler_zyx(q)
     np.testing.assert_array_equal(roll, [0.0, 0.0])
     np.testing.assert_array_equal(pitch, [np.pi / 2, -np.pi / 2])
@@ -622,7 +627,9 @@ NEEDS_NON_ZERO = [
 ]
 
 
-@pytest.mark.parametrize(("func", "names"), NEEDS_NON_ZERO, ids=[f.__name__ for f, _ in NEEDS_NON_ZERO])
+@pytest.mark.parametrize(
+    ("func", "names"), NEEDS_NON_ZERO, ids=[f.__name__ for f, _ in NEEDS_NON_ZERO]
+)
 def test_zero_quaternions_are_refused_with_their_norm(func, names):
     for bad_name in (n for n in names if TRAILING.get(n) == 4):
         for tiny in (0.0, 1e-160):
@@ -641,8 +648,11 @@ def test_zero_quaternions_are_refused_with_their_norm(func, names):
 def test_too_large_quaternions_are_refused_and_the_algebra_takes_any():
     huge = [[1e154, 1e154, 0, 0]]
     for func in (sc.quat_norm, sc.quat_to_matrix, sc.quat_inverse):
-        with pytest.raises(ValueError, match=r"^q: quaternion too large at index \(0,\): expected "
-                                             r"a norm of at most 1\.34e\+154 .* got 1\.41e\+154"):  # fmt: skip
+        message = (
+            r"^q: quaternion too large at index \(0,\): expected a norm of at most 1\.34e\+154 "
+            r".* got 1\.41e\+154"
+        )
+        with pytest.raises(ValueError, match=message):
             func(huge)
     np.testing.assert_array_equal(sc.quat_conjugate(huge), [[1e154, -1e154, 0, 0]])
     np.testing.assert_array_equal(sc.quat_multiply([0, 0, 0, 0], [1, 2, 3, 4]), np.zeros(4))

@@ -89,10 +89,12 @@ def _check_views(answer):
 
 
 def _block_cases():
-    """The matrices of 06.2: random 6 x 6 and 100 x 100 (the book's "large matrix"), a 3 x 3
-    (the block is all of it), a 4 x 7 and an integer matrix."""
+    """The matrices of 06.2: a 4 x 5 of small numbers (short to print in a diagnosis), random
+    6 x 6 and 100 x 100 (the book's "large matrix"), a 3 x 3 (the block is all of it), a 4 x 7
+    and an integer matrix."""
     rng = np.random.default_rng(6)
     return (
+        np.arange(1.0, 21.0).reshape(4, 5),
         rng.uniform(-1.0, 1.0, (6, 6)),
         rng.uniform(-1.0, 1.0, (100, 100)),
         rng.uniform(-1.0, 1.0, (3, 3)),
@@ -243,7 +245,7 @@ def _check_solve_cholesky(answer):
     fn = student_function(answer, "solve_cholesky")
     for A, b in _cholesky_cases():
         n = len(b)
-        where = f"for a {n} x {n} A (condition number {np.linalg.cond(A):.0e})"
+        where = f"for a {n} x {n} A (condition number about 1e{np.log10(np.linalg.cond(A)):.0f})"
         got = as_result_array(call(fn, A, b), (n,), f"solve_cholesky(A, b) {where}")
         expected = np.linalg.solve(A, b)
         # a backward-stable solve is accurate to about cond(A) * 1e-16 relative
@@ -296,7 +298,7 @@ def _two_robot_cases():
 def _two_robot_mistakes(q1, t1, q2, t2, p1):
     R1, R2 = sc.quat_to_matrix(q1), sc.quat_to_matrix(q2)
     p_world = R1.T @ (p1 - t1)
-    Rx1, Rx2 = sc.quat_to_matrix(np.roll(q1, -1)), sc.quat_to_matrix(np.roll(q2, -1))
+    Rx1, Rx2 = sc.quat_to_matrix(np.roll(q1, 1)), sc.quat_to_matrix(np.roll(q2, 1))  # x, y, z, w = q
     U1, U2 = _unit_formula(q1), _unit_formula(q2)
     return [
         Mistake(Rx2 @ (Rx1.T @ (p1 - t1)) + t2,
@@ -467,7 +469,8 @@ def _is_nan(value) -> bool:
 def _check_rotation_travelled(answer):
     fn = student_function(answer, "rotation_travelled")
     for where, poses in _travel_cases():
-        result = call(fn, poses)
+        with np.errstate(invalid="ignore"):  # arccos(1 + 4e-16) is diagnosed, not warned about
+            result = call(fn, poses)
         if _is_nan(result):
             raise NotYetRight(f"{where} your result is nan: for equal poses (tr R - 1)/2 rounds "
                               "to slightly above 1, and arccos of that is nan",

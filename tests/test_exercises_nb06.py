@@ -1,0 +1,382 @@
+"""Notebook 06's checks: each catalogued mistake, written as a student would, gets its diagnosis.
+
+The reference solutions and the placeholders are tested for every notebook in
+``tests/test_exercises.py``; here the wrong answers (and a right answer in another style).
+"""
+
+import numpy as np
+import pytest
+from scipy.linalg import cho_factor, cho_solve, solve_triangular
+
+import slamcourse as sc
+import slamcourse.exercises.nb06  # noqa: F401 (registers the checks)
+from slamcourse.exercises import run_check
+
+
+def line_of(exercise_id, answer):
+    line = run_check(exercise_id, answer)
+    assert "\n" not in line
+    return line
+
+
+def assert_correct(exercise_id, answer):
+    line = line_of(exercise_id, answer)
+    assert line.startswith(f"Exercise {exercise_id}: correct - "), line
+
+
+def assert_diagnosis(exercise_id, answer, *fragments):
+    line = line_of(exercise_id, answer)
+    assert line.startswith(f"Exercise {exercise_id}: not yet right - "), line
+    for fragment in fragments:
+        assert fragment in line, line
+
+
+def quat_matrix(q):
+    """The unit-quaternion formula, q = [w, x, y, z] used as given."""
+    w, x, y, z = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def unit(q):
+    return np.asarray(q, dtype=float) / np.linalg.norm(q)
+
+
+# --- 06.1 views or copies ---------------------------------------------------------------------
+
+
+def test_views_right_answer_also_with_numpy_bools():
+    assert_correct("06.1", (True, False, True, False))
+    assert_correct("06.1", [np.True_, np.False_, np.True_, np.False_])
+
+
+def test_views_everything_a_copy():
+    assert_diagnosis("06.1", (False, False, False, False), "no statement changes A", "views")
+
+
+def test_views_everything_a_view():
+    assert_diagnosis("06.1", (True, True, True, True), "every statement changes A", "copy")
+
+
+@pytest.mark.parametrize(("answer", "fragment"), [
+    ((False, False, True, False), "(1) a basic slice"),
+    ((True, True, True, False), "(2) indexing with a list"),
+    ((True, False, False, False), "(3) A.T is a view"),
+    ((True, False, True, True), "(4) A[[0, 1]] is a copy"),
+])
+def test_views_each_statement_has_its_own_diagnosis(answer, fragment):
+    assert_diagnosis("06.1", answer, fragment)
+
+
+def test_views_wrong_form_and_placeholders():
+    assert_diagnosis("06.1", "TFTF", "four booleans")
+    assert_diagnosis("06.1", (1, 0, 1, 0), "four booleans")
+    assert line_of("06.1", (True, ..., True, False)).startswith("Exercise 06.1: not attempted yet")
+
+
+# --- 06.2 top-left identity -------------------------------------------------------------------
+
+
+def test_block_right_answer_in_another_style():
+    def top_left_identity(A):
+        B = A.astype(float)
+        B[0:3, 0:3] = np.identity(3)
+        return B
+
+    assert_correct("06.2", top_left_identity)
+
+
+def test_block_changes_a_in_place_and_returns_it():
+    def top_left_identity(A):
+        B = A
+        B[:3, :3] = np.eye(3)
+        return B
+
+    assert_diagnosis("06.2", top_left_identity, "changed A itself", "A.copy()")
+
+
+def test_block_changes_a_in_place_and_returns_nothing():
+    def top_left_identity(A):
+        A[:3, :3] = np.eye(3)
+
+    assert_diagnosis("06.2", top_left_identity, "changed A itself")
+
+
+def test_block_written_through_chained_fancy_indexing():
+    def top_left_identity(A):
+        B = A.astype(float)
+        B[[0, 1, 2]][:, [0, 1, 2]] = np.eye(3)
+        return B
+
+    assert_diagnosis("06.2", top_left_identity, "A unchanged", "temporary copy")
+
+
+def test_block_one_based():
+    def top_left_identity(A):
+        B = A.astype(float)
+        B[1:4, 1:4] = np.eye(3)
+        return B
+
+    assert_diagnosis("06.2", top_left_identity, "counting from 1")
+
+
+def test_block_four_by_four():
+    def top_left_identity(A):
+        B = A.astype(float)
+        B[:4, :4] = np.eye(4)
+        return B
+
+    assert_diagnosis("06.2", top_left_identity, "4 x 4 block")
+
+
+def test_block_only_the_diagonal():
+    def top_left_identity(A):
+        B = A.astype(float)
+        for i in range(3):
+            B[i, i] = 1.0
+        return B
+
+    assert_diagnosis("06.2", top_left_identity, "only the diagonal")
+
+
+def test_block_whole_identity():
+    def top_left_identity(A):
+        return np.eye(*A.shape)
+
+    assert_diagnosis("06.2", top_left_identity, "identity of the whole size")
+
+
+def test_block_exception_is_reported():
+    def top_left_identity(A):
+        B = A.astype(float)
+        B[:3][:3] = np.eye(3)  # rows 0-2, all columns: cannot broadcast (3, 3) into (3, 5)
+        return B
+
+    assert_diagnosis("06.2", top_left_identity, "ValueError")
+
+
+# --- 06.3 solve with Cholesky -----------------------------------------------------------------
+
+
+def test_cholesky_right_answer_with_cho_solve():
+    assert_correct("06.3", lambda A, b: cho_solve(cho_factor(A), b))
+
+
+def test_cholesky_forward_substitution_only():
+    def solve_cholesky(A, b):
+        L = np.linalg.cholesky(A)
+        return solve_triangular(L, b, lower=True)
+
+    assert_diagnosis("06.3", solve_cholesky, "second triangular solve", "is missing")
+
+
+def test_cholesky_l_twice():
+    def solve_cholesky(A, b):
+        L = np.linalg.cholesky(A)
+        y = solve_triangular(L, b, lower=True)
+        return solve_triangular(L, y, lower=True)
+
+    assert_diagnosis("06.3", solve_cholesky, "used L again")
+
+
+def test_cholesky_second_solve_lower_true():
+    def solve_cholesky(A, b):
+        L = np.linalg.cholesky(A)
+        y = solve_triangular(L, b, lower=True)
+        return solve_triangular(L.T, y, lower=True)
+
+    assert_diagnosis("06.3", solve_cholesky, "lower triangle of L^T")
+
+
+def test_cholesky_first_solve_without_lower():
+    def solve_cholesky(A, b):
+        L = np.linalg.cholesky(A)
+        y = solve_triangular(L, b)
+        return solve_triangular(L.T, y)
+
+    assert_diagnosis("06.3", solve_cholesky, "upper triangle of L", "lower=True")
+
+
+def test_cholesky_lu_does_not_refuse_the_indefinite_matrix():
+    assert_diagnosis("06.3", np.linalg.solve, "instead of raising LinAlgError", "LU")
+
+
+def test_cholesky_error_swallowed():
+    def solve_cholesky(A, b):
+        try:
+            return cho_solve(cho_factor(A), b)
+        except np.linalg.LinAlgError:
+            return np.zeros_like(b)
+
+    assert_diagnosis("06.3", solve_cholesky, "instead of raising LinAlgError")
+
+
+def test_cholesky_other_exception_is_reported():
+    def solve_cholesky(A, b):
+        return np.linalg.cholesky(A) @ np.append(b, 0.0)  # one entry too many
+
+    assert_diagnosis("06.3", solve_cholesky, "raised ValueError")
+
+
+# --- 06.4 two robots --------------------------------------------------------------------------
+
+
+def test_two_robots_right_answer_with_slamcourse():
+    def point_in_robot2(q1, t1, q2, t2, p1):
+        T_1w = sc.make_transform(sc.quat_to_matrix(q1), t1)
+        T_2w = sc.make_transform(sc.quat_to_matrix(q2), t2)
+        return sc.transform_points(T_2w @ sc.transform_inverse(T_1w), p1)
+
+    assert_correct("06.4", point_in_robot2)
+
+
+def test_two_robots_scalar_last():
+    def point_in_robot2(q1, t1, q2, t2, p1):
+        def rotation(q):
+            x, y, z, w = unit(q)
+            return quat_matrix([w, x, y, z])
+
+        return rotation(q2) @ (rotation(q1).T @ (p1 - t1)) + t2
+
+    assert_diagnosis("06.4", point_in_robot2, "[x, y, z, w]")
+
+
+def test_two_robots_not_normalised():
+    def point_in_robot2(q1, t1, q2, t2, p1):
+        return quat_matrix(q2) @ (quat_matrix(q1).T @ (p1 - t1)) + t2
+
+    assert_diagnosis("06.4", point_in_robot2, "without normalising")
+
+
+def test_two_robots_not_normalised_general_inverse():
+    def point_in_robot2(q1, t1, q2, t2, p1):
+        T1 = np.eye(4)
+        T1[:3, :3], T1[:3, 3] = quat_matrix(q1), t1
+        T2 = np.eye(4)
+        T2[:3, :3], T2[:3, 3] = quat_matrix(q2), t2
+        return (T2 @ np.linalg.inv(T1) @ np.append(p1, 1.0))[:3]
+
+    assert_diagnosis("06.4", point_in_robot2, "without normalising", "the inverse was right")
+
+
+def test_two_robots_inverted_poses():
+    def point_in_robot2(q1, t1, q2, t2, p1):
+        R1, R2 = quat_matrix(unit(q1)), quat_matrix(unit(q2))
+        return R2.T @ (R1 @ p1 + t1 - t2)
+
+    assert_diagnosis("06.4", point_in_robot2, "T_world_robot")
+
+
+def test_two_robots_inverse_translation_not_rotated():
+    def point_in_robot2(q1, t1, q2, t2, p1):
+        R1, R2 = quat_matrix(unit(q1)), quat_matrix(unit(q2))
+        return R2 @ (R1.T @ p1 - t1) + t2
+
+    assert_diagnosis("06.4", point_in_robot2, "-R1^T t1")
+
+
+def test_two_robots_world_point():
+    def point_in_robot2(q1, t1, q2, t2, p1):
+        return quat_matrix(unit(q1)).T @ (p1 - t1)
+
+    assert_diagnosis("06.4", point_in_robot2, "world coordinates")
+
+
+def test_two_robots_the_way_back():
+    def point_in_robot2(q1, t1, q2, t2, p1):
+        R1, R2 = quat_matrix(unit(q1)), quat_matrix(unit(q2))
+        return R1 @ (R2.T @ (p1 - t2)) + t1
+
+    assert_diagnosis("06.4", point_in_robot2, "from robot 2 to robot 1")
+
+
+def test_two_robots_wrong_shape():
+    def point_in_robot2(q1, t1, q2, t2, p1):
+        return np.append(quat_matrix(unit(q2)) @ (quat_matrix(unit(q1)).T @ (p1 - t1)) + t2, 1.0)
+
+    assert_diagnosis("06.4", point_in_robot2, "shape (3,)")
+
+
+# --- 06.5 relative pose -----------------------------------------------------------------------
+
+
+def test_relative_pose_right_answer_with_a_general_inverse():
+    assert_correct("06.5", lambda T_wa, T_wb: np.linalg.inv(T_wa) @ T_wb)
+
+
+@pytest.mark.parametrize(("relative_pose", "fragment"), [
+    (lambda T_wa, T_wb: np.linalg.inv(T_wb) @ T_wa, "T_ba"),
+    (lambda T_wa, T_wb: T_wb @ np.linalg.inv(T_wa), "expressed in the world frame"),
+    (lambda T_wa, T_wb: T_wa @ np.linalg.inv(T_wb), "wrong order"),
+    (lambda T_wa, T_wb: T_wa.T @ T_wb, "transposed the whole 4 x 4"),
+    (lambda T_wa, T_wb: T_wb - T_wa, "subtracted"),
+], ids=["T_ba", "world-frame motion", "reversed product", "transpose", "difference"])
+def test_relative_pose_mistakes(relative_pose, fragment):
+    assert_diagnosis("06.5", relative_pose, fragment)
+
+
+# --- 06.6 rotation travelled ------------------------------------------------------------------
+
+
+def test_rotation_travelled_right_answer_with_clipped_arccos():
+    def rotation_travelled(poses):
+        total = 0.0
+        for i in range(len(poses) - 1):
+            step = poses[i, :3, :3].T @ poses[i + 1, :3, :3]
+            total += np.arccos(np.clip((np.trace(step) - 1) / 2, -1.0, 1.0))
+        return total
+
+    assert_correct("06.6", rotation_travelled)
+
+
+def test_rotation_travelled_arccos_without_clipping():
+    def rotation_travelled(poses):
+        total = 0.0
+        for i in range(len(poses) - 1):
+            step = poses[i, :3, :3].T @ poses[i + 1, :3, :3]
+            total += np.arccos((np.trace(step) - 1) / 2)
+        return total
+
+    assert_diagnosis("06.6", rotation_travelled, "nan", "clip")
+
+
+def test_rotation_travelled_net_rotation():
+    def rotation_travelled(poses):
+        return np.linalg.norm(sc.matrix_to_rotvec(poses[0, :3, :3].T @ poses[-1, :3, :3]))
+
+    assert_diagnosis("06.6", rotation_travelled, "net rotation")
+
+
+def test_rotation_travelled_differences_of_own_angles():
+    def rotation_travelled(poses):
+        angles = [np.linalg.norm(sc.matrix_to_rotvec(T[:3, :3])) for T in poses]
+        return np.abs(np.diff(angles)).sum()
+
+    assert_diagnosis("06.6", rotation_travelled, "each pose's own angle")
+
+
+def test_rotation_travelled_yaw_changes():
+    def rotation_travelled(poses):
+        yaw, _, _ = sc.matrix_to_euler_zyx(poses[:, :3, :3])
+        return np.abs(np.diff(yaw)).sum()
+
+    assert_diagnosis("06.6", rotation_travelled, "yaw")
+
+
+def test_rotation_travelled_degrees():
+    def rotation_travelled(poses):
+        R = poses[:, :3, :3]
+        steps = np.swapaxes(R[:-1], -1, -2) @ R[1:]
+        return np.degrees(np.linalg.norm(sc.matrix_to_rotvec(steps), axis=-1).sum())
+
+    assert_diagnosis("06.6", rotation_travelled, "degrees")
+
+
+def test_rotation_travelled_per_step_list():
+    def rotation_travelled(poses):
+        R = poses[:, :3, :3]
+        return np.linalg.norm(sc.matrix_to_rotvec(np.swapaxes(R[:-1], -1, -2) @ R[1:]), axis=-1)
+
+    assert_diagnosis("06.6", rotation_travelled, "shape ()")
+
