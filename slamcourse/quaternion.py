@@ -67,22 +67,26 @@ def _as_quat(q, name: str, allow_zero: bool = False) -> tuple[np.ndarray, np.nda
     """
     q = as_array(q, name, (4,))
     n2 = np.einsum("...i,...i->...", q, q)
-    low = 0.0 if allow_zero else MIN_NORM * MIN_NORM
-    outside = (n2 < low) | (n2 > MAX_NORM * MAX_NORM)
-    if np.any(outside):
-        index = tuple(int(i) for i in np.argwhere(outside)[0])
-        where = f" at index {index}" if index else ""
-        norm = math.hypot(*q[index])
-        if norm < MIN_NORM:
-            raise ValueError(
-                f"{name}: zero quaternion{where}: expected a norm of at least {MIN_NORM:.3g}, "
-                f"got {norm:.3g} (the zero quaternion is no rotation and has no inverse)"
-            )
-        raise ValueError(
-            f"{name}: quaternion too large{where}: expected a norm of at most {MAX_NORM:.3g} "
-            f"(its square must not overflow), got {norm:.3g}"
-        )
+    inside = (n2 >= (0.0 if allow_zero else MIN_NORM * MIN_NORM)) & (n2 <= MAX_NORM * MAX_NORM)
+    if not inside.all():
+        _raise_norm_error(q, ~inside, name)
     return q, n2
+
+
+def _raise_norm_error(q, outside, name: str):
+    """Raise the ``ValueError`` for the first quaternion of ``q`` whose norm is ``outside``."""
+    index = tuple(int(i) for i in np.argwhere(outside)[0])
+    where = f" at index {index}" if index else ""
+    norm = math.hypot(*q[index])
+    if norm < MIN_NORM:
+        raise ValueError(
+            f"{name}: zero quaternion{where}: expected a norm of at least {MIN_NORM:.3g}, "
+            f"got {norm:.3g} (the zero quaternion is no rotation and has no inverse)"
+        )
+    raise ValueError(
+        f"{name}: quaternion too large{where}: expected a norm of at most {MAX_NORM:.3g} "
+        f"(its square must not overflow), got {norm:.3g}"
+    )
 
 
 # --- kernels: plain formulas on rows (n, ...), run by blockwise ------------------------------

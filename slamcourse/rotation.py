@@ -91,6 +91,11 @@ def rotz(a):
     return _elementary_rotation(a, 2)
 
 
+def _dot(a, b):
+    """Row-wise dot product of two batches of 3-vectors given as column triples ``(x, y, z)``."""
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
 def _orthogonality_and_det_rows(R):
     r"""Kernel: :math:`\lVert R^T R - I \rVert_F` and :math:`\det R` of each row of ``R`` (n, 3, 3).
 
@@ -98,12 +103,8 @@ def _orthogonality_and_det_rows(R):
     :math:`c_i \cdot c_j`; the determinant is the triple product :math:`c_0 \cdot (c_1 \times c_2)`.
     """
     c0, c1, c2 = ((R[:, 0, j], R[:, 1, j], R[:, 2, j]) for j in range(3))
-
-    def dot(a, b):
-        return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-    e00, e11, e22 = dot(c0, c0) - 1.0, dot(c1, c1) - 1.0, dot(c2, c2) - 1.0
-    e01, e02, e12 = dot(c0, c1), dot(c0, c2), dot(c1, c2)
+    e00, e11, e22 = _dot(c0, c0) - 1.0, _dot(c1, c1) - 1.0, _dot(c2, c2) - 1.0
+    e01, e02, e12 = _dot(c0, c1), _dot(c0, c2), _dot(c1, c2)
     off_diagonal = e01 * e01 + e02 * e02 + e12 * e12
     residual = np.sqrt(e00 * e00 + e11 * e11 + e22 * e22 + 2.0 * off_diagonal)
     cross = (
@@ -111,7 +112,7 @@ def _orthogonality_and_det_rows(R):
         c1[2] * c2[0] - c1[0] * c2[2],
         c1[0] * c2[1] - c1[1] * c2[0],
     )
-    return residual, dot(c0, cross)
+    return residual, _dot(c0, cross)
 
 
 def _index_text(batch_index: tuple[int, ...]) -> str:
@@ -122,9 +123,9 @@ def _index_text(batch_index: tuple[int, ...]) -> str:
 def _rotation_failure(R: np.ndarray, tol: float) -> str | None:
     """The reason the worst matrix of ``R`` is not a rotation within ``tol``, or None if all are."""
     residual, det = blockwise(_orthogonality_and_det_rows, [(R, 2)], [(), ()])
-    residual, det = np.asarray(residual), np.asarray(det)
-    if residual.size == 0:
+    if np.all(residual <= tol) and np.all(det > 0):  # the common case, checked in two passes
         return None
+    residual, det = np.asarray(residual), np.asarray(det)
     worst = np.unravel_index(np.argmax(residual), residual.shape)
     if residual[worst] > tol:
         return (

@@ -28,7 +28,7 @@ import numpy as np
 
 from ._blocks import blockwise
 from ._validation import as_array
-from .rotation import ROTATION_TOL, as_rotation_matrix
+from .rotation import ROTATION_TOL, _dot, as_rotation_matrix
 
 #: Below this half angle θ/2 (radians) ``sin(θ/2) / (θ/2)`` is taken from its Taylor series
 #: ``1 - (θ/2)²/6``; the first omitted term, ``(θ/2)⁴/120``, is below 1e-18 there, far under
@@ -53,11 +53,6 @@ DEFAULT_AXIS = np.array([1.0, 0.0, 0.0])
 def _columns(a):
     """The three columns of rows ``a`` (n, 3)."""
     return a[:, 0], a[:, 1], a[:, 2]
-
-
-def _dot(a, b):
-    """Row-wise dot product of two column triples."""
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 def _half_angle_to_matrix_rows(w, u):
@@ -154,10 +149,10 @@ def _matrix_to_axis_angle_columns(R):
     beyond.
     """
     w = (R[:, 2, 1] - R[:, 1, 2], R[:, 0, 2] - R[:, 2, 0], R[:, 1, 0] - R[:, 0, 1])
-    (n0, n1, n2), two_sin = _unit_and_norm(w)
+    n, two_sin = _unit_and_norm(w)
     two_cos = R[:, 0, 0] + R[:, 1, 1] + R[:, 2, 2] - 1.0
     angle = np.arctan2(two_sin, two_cos)
-    from_skew = (np.where(two_sin > 0.0, n0, DEFAULT_AXIS[0]), n1, n2)  # n = 0 where w = 0
+    from_skew = tuple(np.where(two_sin > 0.0, c, d) for c, d in zip(n, DEFAULT_AXIS, strict=True))
     near_pi = two_cos < 2.0 * SYMMETRIC_PART_COS
     from_sym = _axis_from_symmetric_part(R, 0.5 * two_cos, w)
     return tuple(np.where(near_pi, a, b) for a, b in zip(from_sym, from_skew, strict=True)), angle
@@ -208,7 +203,7 @@ def rotvec_to_matrix(v):
         ``MAX_ROTVEC_NORM``.
     """
     v = as_array(v, "v", (3,))
-    largest = np.abs(v).max(initial=0.0)
+    largest = max(v.max(initial=0.0), -v.min(initial=0.0))
     if largest > MAX_ROTVEC_NORM:
         raise ValueError(f"v: expected components below {MAX_ROTVEC_NORM:g} rad, got {largest:g}")
     return blockwise(_rotvec_to_matrix_rows, [(v, 1)], (3, 3))

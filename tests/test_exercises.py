@@ -11,6 +11,7 @@ from exercise_helpers import NOTEBOOKS, evaluate_answer, exercises_in, solution_
 
 from slamcourse.exercises import load_all, run_check
 
+load_all()  # register every notebook's checks before run_check is called
 CASES = [(path, ex) for path in solution_notebooks() for ex in exercises_in(path)]
 IDS = [ex[0] for _, ex in CASES]
 

@@ -110,16 +110,24 @@ def test_01_3_arccos_with_clip_loses_digits():
     assert_wrong("01.3", f, "arccos loses the digits there")
 
 
-def test_01_3_arccos_without_clip_gives_nan():
-    def f(a, b):
-        return math.acos(np.dot(a, b) / (np.linalg.norm(a) * np.linalg.norm(b)))
+def plain_dot(a, b):
+    return float(a[0]) * float(b[0]) + float(a[1]) * float(b[1]) + float(a[2]) * float(b[2])
 
-    # math.acos raises on 1.0000000000000002; np.arccos would give NaN
-    assert_wrong("01.3", f, "your code raised ValueError: math domain error")
+
+def plain_cosine(a, b):
+    """a . b / (|a| |b|) in plain float arithmetic, rounded alike on every machine."""
+    return plain_dot(a, b) / (math.sqrt(plain_dot(a, a)) * math.sqrt(plain_dot(b, b)))
+
+
+def test_01_3_arccos_without_clip_fails_for_parallel_vectors():
+    # for a = [0.1, 0.1, 0.2], b = [1, 1, 2] the quotient rounds to 1 + 2.2e-16
+    assert plain_cosine([0.1, 0.1, 0.2], [1.0, 1.0, 2.0]) > 1.0
+    assert_wrong("01.3", lambda a, b: math.acos(plain_cosine(a, b)),
+                 "your code raised ValueError: math domain error")
 
     def g(a, b):
         with np.errstate(invalid="ignore"):
-            return np.arccos(np.dot(a, b) / (np.linalg.norm(a) * np.linalg.norm(b)))
+            return np.arccos(np.float64(plain_cosine(a, b)))
 
     assert_wrong("01.3", g, "you got NaN: arccos was given a number outside [-1, 1]")
 

@@ -14,7 +14,8 @@ import pytest
 
 NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
 PATHS = sorted(p for p in NOTEBOOKS.rglob("*.ipynb") if ".ipynb_checkpoints" not in p.parts)
-ABSOLUTE_PATH = re.compile(r"(/home/|/root/|/tmp/|/work/|/Users/|[A-Za-z]:\\\\)")
+# JSON text, so a Windows path C:\Users appears with its backslash escaped: C:\\Users
+ABSOLUTE_PATH = re.compile(r"(/home/|/root/|/tmp/|/work/|/Users/|\b[A-Za-z]:\\\\(?:Users|Windows)\b)")
 MAX_BYTES = 2_000_000
 
 

@@ -298,7 +298,8 @@ def _two_robot_cases():
 def _two_robot_mistakes(q1, t1, q2, t2, p1):
     R1, R2 = sc.quat_to_matrix(q1), sc.quat_to_matrix(q2)
     p_world = R1.T @ (p1 - t1)
-    Rx1, Rx2 = sc.quat_to_matrix(np.roll(q1, 1)), sc.quat_to_matrix(np.roll(q2, 1))  # x, y, z, w = q
+    # the quaternions unpacked as x, y, z, w = q: in [w, x, y, z] order that is np.roll(q, 1)
+    Rx1, Rx2 = sc.quat_to_matrix(np.roll(q1, 1)), sc.quat_to_matrix(np.roll(q2, 1))
     U1, U2 = _unit_formula(q1), _unit_formula(q2)
     return [
         Mistake(Rx2 @ (Rx1.T @ (p1 - t1)) + t2,
