@@ -13,14 +13,16 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._blocks import blockwise
 from ._validation import as_array
 from .rotation import ROTATION_TOL, as_rotation_matrix
 
 _BOTTOM_ROW = np.array([0.0, 0.0, 0.0, 1.0])
 
 
-def _as_transform(T, tol: float) -> tuple[np.ndarray, np.ndarray]:
-    """Validate ``T`` as SE(3) matrices and return its rotation and translation blocks (views)."""
+def _as_transform(T, tol: float) -> np.ndarray:
+    """``T`` as float64 SE(3) matrices: bottom row ``[0, 0, 0, 1]`` within ``tol``, top-left block
+    a rotation (:func:`slamcourse.rotation.as_rotation_matrix`), else ``ValueError``."""
     T = as_array(T, "T", (4, 4))
     bottom_error = np.abs(T[..., 3, :] - _BOTTOM_ROW)
     if np.any(bottom_error > tol):
@@ -29,7 +31,18 @@ def _as_transform(T, tol: float) -> tuple[np.ndarray, np.ndarray]:
         raise ValueError(
             f"T: expected bottom row [0, 0, 0, 1], got {T[index][3].tolist()}{at}"
         )
-    return as_rotation_matrix(T[..., :3, :3], "T[..., :3, :3]", tol), T[..., :3, 3]
+    as_rotation_matrix(T[..., :3, :3], "T[..., :3, :3]", tol)
+    return T
+
+
+def _transform_points_rows(T, p):
+    """Kernel: :math:`p'_i = R_{i0} p_0 + R_{i1} p_1 + R_{i2} p_2 + t_i` for rows ``T`` (n, 4, 4)
+    and ``p`` (n, 3)."""
+    x, y, z = p[:, 0], p[:, 1], p[:, 2]
+    moved = np.empty((3, len(x)))
+    for i in range(3):
+        moved[i] = T[:, i, 0] * x + T[:, i, 1] * y + T[:, i, 2] * z + T[:, i, 3]
+    return moved.T
 
 
 def make_transform(R, t, tol: float = ROTATION_TOL):
@@ -90,9 +103,9 @@ def transform_inverse(T, tol: float = ROTATION_TOL):
     ValueError
         If ``T`` has the wrong shape, is not finite, or is not in SE(3).
     """
-    R, t = _as_transform(T, tol)
-    Rt = np.swapaxes(R, -1, -2)
-    T_inv = np.zeros(R.shape[:-2] + (4, 4))
+    T = _as_transform(T, tol)
+    Rt, t = np.swapaxes(T[..., :3, :3], -1, -2), T[..., :3, 3]
+    T_inv = np.zeros(T.shape)
     T_inv[..., :3, :3] = Rt
     T_inv[..., :3, 3] = -np.einsum("...ij,...j->...i", Rt, t)
     T_inv[..., 3, 3] = 1.0
@@ -124,9 +137,9 @@ def transform_points(T, p, tol: float = ROTATION_TOL):
         If ``T`` is not in SE(3), ``p`` is not (..., 3), a value is not finite, or the batch
         shapes do not broadcast.
     """
-    R, t = _as_transform(T, tol)
+    T = _as_transform(T, tol)
     p = as_array(p, "p", (3,))
-    return np.einsum("...ij,...j->...i", R, p) + t
+    return blockwise(_transform_points_rows, [(T, 2), (p, 1)], (3,))
 
 
 def to_homogeneous(p):

@@ -334,8 +334,8 @@ TUM_QUATERNION_XYZW = np.array([0.0, 0.0, 0.3826834, 0.9238795])
 @exercise(
     "05.5",
     kind="predict",
-    todo="predict the axis and the angle (degrees) that [0, 0, 0.3826834, 0.9238795] means when "
-         "it is read as [w, x, y, z]: wrong_axis, wrong_angle_deg = ...",
+    todo="predict the axis (wrong_axis) and the angle in degrees (wrong_angle_deg) that "
+         "[0, 0, 0.3826834, 0.9238795] means when it is read as [w, x, y, z]",
     verified="read as [w, x, y, z], the 45-degree yaw of the file becomes a 180-degree turn "
              "about [0, 0.383, 0.924]: w = 0 means half a turn",
     hint="w = q[0] = 0, so θ = 2 arccos(0); the axis is q[1:] / |q[1:]|",
