@@ -3,7 +3,8 @@
 The solution notebooks ``notebooks/solutions/NN_name.ipynb`` are the source. In their cells the
 answers sit between a ``### BEGIN SOLUTION`` and a ``### END SOLUTION`` line. The student notebook
 ``notebooks/NN_name.ipynb`` is the same notebook with each such region replaced by a placeholder
-that keeps it runnable (``name = ...`` for an answer assigned at top level, ``...`` inside a
+that keeps it runnable (``name = ...`` for an answer assigned at top level, ``a, b = ..., ...``
+for a tuple, ``...`` inside a
 function body, a prompt in markdown), and the exercise checks then report "not attempted yet".
 
 ``build`` writes the student notebooks, regenerates the course data and executes every notebook of
@@ -53,7 +54,8 @@ def _placeholder(region: list[str], markdown: bool) -> list[str]:
         match = _ASSIGNMENT.match(line)
         if match and not match.group(1) and match.group(2) not in targets:
             targets.append(match.group(2))
-    return [f"{t} = ...  # your answer here" for t in targets] or ["...  # your code here"]
+    return [f"{t} = {', '.join(['...'] * (t.count(',') + 1))}  # your answer here"
+            for t in targets] or ["...  # your code here"]
 
 
 def strip_solution_text(source: str, markdown: bool = False) -> str:

@@ -4,6 +4,7 @@ Each subcommand lives in the module of its concept, which provides ``add_command
 registering its parser and a ``func(args) -> exit code``:
 
 - ``build`` (:mod:`slamcourse.build`): the student notebooks from the solutions, all executed;
+- ``convert`` (:mod:`slamcourse.convert`): one rotation in any form, printed in every other form;
 - ``start`` (:mod:`slamcourse.start`): copy the student notebooks into a work folder;
 - ``site`` (:mod:`slamcourse.site`): the course as static HTML pages.
 """
@@ -16,7 +17,7 @@ import importlib
 from . import __version__
 
 #: Modules that provide a subcommand, in the order ``--help`` lists them.
-COMMAND_MODULES = ("build", "start", "site")
+COMMAND_MODULES = ("build", "convert", "start", "site")
 
 
 def make_parser() -> argparse.ArgumentParser:

@@ -74,23 +74,30 @@ def _half_angle_to_matrix_rows(w, u):
         near, far = k * (ww + ui2), k * others
         R[i, i] = np.where(near < far, near - 1.0, 1.0 - far)
     kx, ky, kz = k * x, k * y, k * z
-    kxy, kxz, kyz = kx * y, kx * z, ky * z
-    kwx, kwy, kwz = kx * w, ky * w, kz * w
-    R[0, 1], R[1, 0] = kxy - kwz, kxy + kwz
-    R[0, 2], R[2, 0] = kxz + kwy, kxz - kwy
-    R[1, 2], R[2, 1] = kyz - kwx, kyz + kwx
+    # each pair (i, j), (j, i): the symmetric part k u_i u_j and the skew part k w u_l
+    sym, skew = kx * y, kz * w
+    R[0, 1], R[1, 0] = sym - skew, sym + skew
+    sym, skew = kx * z, ky * w
+    R[0, 2], R[2, 0] = sym + skew, sym - skew
+    sym, skew = ky * z, kx * w
+    R[1, 2], R[2, 1] = sym - skew, sym + skew
     return np.moveaxis(R, 2, 0)  # a (n, 3, 3) view; blockwise copies it into place
 
 
-def _rotvec_to_matrix_rows(v):
-    r"""Kernel: Rodrigues' formula of rotation vectors ``v`` (n, 3), with
-    :math:`u = \sin(\theta/2)\, n = \tfrac{1}{2} \sigma v`, :math:`\sigma = \sin(\theta/2) /
-    (\theta/2)` (its Taylor series below ``TAYLOR_THRESHOLD``), so no axis is needed."""
+def _half_angle_of_rotvec(v):
+    r""":math:`w = \cos(\theta/2)` and :math:`u = \sin(\theta/2)\, n = \tfrac{1}{2} \sigma v` of
+    rotation vectors ``v`` (n, 3), with :math:`\sigma = \sin(\theta/2) / (\theta/2)` (its Taylor
+    series below ``TAYLOR_THRESHOLD``), so no axis is needed."""
     v = _columns(v)
     h = 0.5 * np.sqrt(_dot(v, v))
     small = h < TAYLOR_THRESHOLD
     half_sigma = 0.5 * np.where(small, 1.0 - h * h / 6.0, np.sin(h) / np.where(small, 1.0, h))
-    return _half_angle_to_matrix_rows(np.cos(h), tuple(half_sigma * c for c in v))
+    return np.cos(h), tuple(half_sigma * c for c in v)
+
+
+def _rotvec_to_matrix_rows(v):
+    """Kernel: Rodrigues' formula of rotation vectors ``v`` (n, 3), in the half angle."""
+    return _half_angle_to_matrix_rows(*_half_angle_of_rotvec(v))
 
 
 def _unit_and_norm(x):

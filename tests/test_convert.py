@@ -283,6 +283,18 @@ def test_cli_unknown_option_is_an_argparse_error_with_exit_2(capsys):
 # --- end to end: python -m slamcourse convert (needs "convert" in cli.COMMAND_MODULES) --------
 
 
+def test_cli_main_runs_convert_once_registered(monkeypatch, capsys):
+    from slamcourse import cli
+
+    monkeypatch.setattr(cli, "COMMAND_MODULES", tuple(dict.fromkeys((*cli.COMMAND_MODULES,
+                                                                     "convert"))))
+    assert cli.main(["convert", "euler-zyx", "-30", "20", "10", "--json"]) == 0
+    assert_is(json.loads(capsys.readouterr().out), ROTATION)
+    assert cli.main(["convert", "matrix", "1", "0", "0", "0", "1", "0", "0", "0", "-1"]) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and err.count("\n") == 1
+
+
 def slamcourse_command(*args):
     return subprocess.run([sys.executable, "-m", "slamcourse", "convert", *args],
                           capture_output=True, text=True, timeout=120)
