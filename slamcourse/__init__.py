@@ -25,7 +25,14 @@ from .quaternion import (
     quat_to_rotvec,
     rotvec_to_quat,
 )
-from .rotation import check_rotation_matrix, is_rotation_matrix, project_to_rotation, rotx, roty, rotz
+from .rotation import (
+    check_rotation_matrix,
+    is_rotation_matrix,
+    project_to_rotation,
+    rotx,
+    roty,
+    rotz,
+)
 from .rotvec import axis_angle_to_matrix, matrix_to_axis_angle, matrix_to_rotvec, rotvec_to_matrix
 from .skew import hat, vee
 from .transform import (

@@ -42,7 +42,9 @@ def as_array(value, name: str, trailing: tuple[int, ...] = ()) -> np.ndarray:
     try:
         arr = np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError) as exc:
-        raise ValueError(f"{name}: expected real numbers, got {type(value).__name__} ({exc})") from None
+        raise ValueError(
+            f"{name}: expected real numbers, got {type(value).__name__} ({exc})"
+        ) from None
     k = len(trailing)
     if arr.ndim < k or arr.shape[arr.ndim - k :] != trailing:
         raise ValueError(

@@ -162,18 +162,25 @@ def _rotate_rows(q, norm2, p):
 
 
 def _quat_to_matrix_rows(q, norm2):
-    r"""Kernel: the rotation matrix of ``q / |q|`` from the products :math:`2 ab / |q|^2`;
-    ``norm2`` is :math:`|q|^2`."""
+    r"""Kernel: the rotation matrix of ``q / |q|``; ``norm2`` is :math:`|q|^2`.
+
+    The diagonal is taken in the homogeneous form :math:`(w^2 + x^2 - y^2 - z^2) / |q|^2`
+    rather than :math:`1 - 2(y^2 + z^2) / |q|^2`: the same in exact arithmetic, but the
+    rounding of :math:`|q|^2` then scales the whole matrix alike instead of only its part
+    away from ``I``, and ``R`` stays orthogonal to 1e-15 at every angle.
+    """
     w, x, y, z = q.T
-    s = 2.0 / norm2
-    xs, ys, zs = x * s, y * s, z * s
-    wx, wy, wz = w * xs, w * ys, w * zs
-    xx, xy, xz = x * xs, x * ys, x * zs
-    yy, yz, zz = y * ys, y * zs, z * zs
+    ww, xx, yy, zz = w * w, x * x, y * y, z * z
+    inv = 1.0 / norm2
+    t = inv + inv  # 2 / |q|^2
+    xt, yt, zt = x * t, y * t, z * t
+    xy, xz, yz = x * yt, x * zt, y * zt  # 2 xy / |q|^2, ...
+    wx, wy, wz = w * xt, w * yt, w * zt
+    a, b, c, d = ww + xx, yy + zz, ww - xx, yy - zz
     R = np.empty((3, 3, q.shape[0]))  # entry-major, like _columns
-    R[0, 0], R[0, 1], R[0, 2] = 1.0 - (yy + zz), xy - wz, xz + wy
-    R[1, 0], R[1, 1], R[1, 2] = xy + wz, 1.0 - (xx + zz), yz - wx
-    R[2, 0], R[2, 1], R[2, 2] = xz - wy, yz + wx, 1.0 - (xx + yy)
+    R[0, 0], R[0, 1], R[0, 2] = (a - b) * inv, xy - wz, xz + wy
+    R[1, 0], R[1, 1], R[1, 2] = xy + wz, (c + d) * inv, yz - wx
+    R[2, 0], R[2, 1], R[2, 2] = xz - wy, yz + wx, (c - d) * inv
     return R.transpose(2, 0, 1)
 
 
@@ -613,9 +620,10 @@ def quat_to_matrix(q):
         \end{bmatrix},
 
     the matrix of :math:`p \mapsto q [0, p] q^{-1}`. For any other non-zero ``q`` every factor 2
-    is read as :math:`2 / |q|^2`, which gives the rotation of ``q / |q|`` without normalising
-    ``q`` first (so norms like 1e-3 or 1e3 give the same matrix to rounding). ``q`` and ``-q``
-    give the same matrix.
+    is read as :math:`2 / |q|^2` and every 1 as :math:`(w^2 + x^2 + y^2 + z^2) / |q|^2` (so the
+    diagonal is :math:`(w^2 + x^2 - y^2 - z^2) / |q|^2` etc.), which gives the rotation of
+    ``q / |q|`` without normalising ``q`` first: norms like 1e-3 or 1e3 give the same matrix to
+    rounding, and the result is orthogonal to 1e-15. ``q`` and ``-q`` give the same matrix.
 
     Parameters
     ----------

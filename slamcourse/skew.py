@@ -58,7 +58,9 @@ def vee(M, tol=1e-12):
     tol = check_positive(tol, "tol")
     asym = np.abs(M + np.swapaxes(M, -1, -2)).max(initial=0.0)
     if asym > tol:
-        raise ValueError(f"M: expected a skew-symmetric matrix, got max |M + M^T| = {asym:.3g} > tol = {tol:g}")
+        raise ValueError(
+            f"M: expected a skew-symmetric matrix, got max |M + M^T| = {asym:.3g} > tol = {tol:g}"
+        )
     return 0.5 * np.stack(
         [M[..., 2, 1] - M[..., 1, 2], M[..., 0, 2] - M[..., 2, 0], M[..., 1, 0] - M[..., 0, 1]],
         axis=-1,

@@ -136,7 +136,7 @@ def test_gimbal_notebook_in_jupyterlab(jupyterlab, tmp_path):
             stderr = page.locator('[data-mime-type="application/vnd.jupyter.stderr"]')
             assert stderr.count() == 0, stderr.first.inner_text()
             assert _count(page, ".jp-MarkdownCell mjx-container") > 0, "markdown math not rendered"
-            assert _count(page, ".jp-OutputArea-output mjx-container") > 0, "sympy math not rendered"
+            assert _count(page, ".jp-OutputArea-output mjx-container") > 0, "sympy not rendered"
             assert _count(page, ".jp-OutputArea-output img") > 0, "no figure shown"
 
             slider = page.locator(".widget-slider", has_text="pitch").first

@@ -10,7 +10,8 @@ from slamcourse import build
 
 
 def test_top_level_answer_becomes_placeholder():
-    src = "x = 1\n### BEGIN SOLUTION\nR = rotx(0.3)\nR = R.T\nt, s = 1, 2\n### END SOLUTION\ncheck('01.1', R)"
+    src = ("x = 1\n### BEGIN SOLUTION\nR = rotx(0.3)\nR = R.T\nt, s = 1, 2\n### END SOLUTION\n"
+           "check('01.1', R)")
     assert build.strip_solution_text(src) == (
         "x = 1\nR = ...  # your answer here\nt, s = ..., ...  # your answer here\ncheck('01.1', R)")
 

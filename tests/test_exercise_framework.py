@@ -38,7 +38,8 @@ def test_placeholder_is_not_attempted(answer):
 
 
 def test_catalogued_mistake_has_its_own_diagnosis():
-    assert run(lambda v: -2 * v) == "Exercise 99.1: not yet right - the sign is flipped. Hint: no minus"
+    line = run(lambda v: -2 * v)
+    assert line == "Exercise 99.1: not yet right - the sign is flipped. Hint: no minus"
 
 
 def test_unknown_wrong_answer_shows_numbers_and_default_hint():

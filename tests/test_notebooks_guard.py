@@ -15,7 +15,9 @@ import pytest
 NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
 PATHS = sorted(p for p in NOTEBOOKS.rglob("*.ipynb") if ".ipynb_checkpoints" not in p.parts)
 # JSON text, so a Windows path C:\Users appears with its backslash escaped: C:\\Users
-ABSOLUTE_PATH = re.compile(r"(/home/|/root/|/tmp/|/work/|/Users/|\b[A-Za-z]:\\\\(?:Users|Windows)\b)")
+ABSOLUTE_PATH = re.compile(
+    r"(/home/|/root/|/tmp/|/work/|/Users/|\b[A-Za-z]:\\\\(?:Users|Windows)\b)"
+)
 MAX_BYTES = 2_000_000
 
 
@@ -40,7 +42,8 @@ def test_notebook_is_clean(path):
             assert out["output_type"] != "error", f"code cell {number} stores an error"
             assert out.get("name") != "stderr", f"code cell {number} writes to stderr"
     match = ABSOLUTE_PATH.search(text)
-    assert match is None, f"absolute path in {path.name}: ...{text[match.start():match.start() + 60]}"
+    found = text[match.start() : match.start() + 60] if match else ""
+    assert match is None, f"absolute path in {path.name}: ...{found}"
 
 
 @pytest.mark.parametrize("path", PATHS, ids=_ids(PATHS))
