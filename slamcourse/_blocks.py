@@ -10,6 +10,7 @@ conversion of N rotations needs little more memory than its input and output.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 
 import numpy as np
@@ -45,19 +46,25 @@ def blockwise(
     single = len(out_trailing) == 0 or isinstance(out_trailing[0], int)
     outs_trailing = [tuple(out_trailing)] if single else [tuple(t) for t in out_trailing]
 
-    batch = np.broadcast_shapes(*(a.shape[: a.ndim - k] for a, k in inputs))
-    n = int(np.prod(batch, dtype=np.int64))
+    batches = [a.shape[: a.ndim - k] for a, k in inputs]
+    same = all(b == batches[0] for b in batches)
+    batch = batches[0] if same else np.broadcast_shapes(*batches)
+    n = math.prod(batch)
     rows = [
-        np.broadcast_to(a, batch + a.shape[a.ndim - k :]).reshape((n,) + a.shape[a.ndim - k :])
+        (a if same else np.broadcast_to(a, batch + a.shape[a.ndim - k :])).reshape(
+            (n,) + a.shape[a.ndim - k :]
+        )
         for a, k in inputs
     ]
-    outs = [np.empty((n,) + t) for t in outs_trailing]
-    for start in range(0, n, BLOCK_ROWS):
-        stop = min(start + BLOCK_ROWS, n)
-        results = kernel(*(r[start:stop] for r in rows))
-        if single:
-            results = (results,)
-        for out, res in zip(outs, results, strict=True):
-            out[start:stop] = res
+    if n <= BLOCK_ROWS:  # one block: the kernel's own results are the outputs
+        outs = kernel(*rows)
+        outs = [outs] if single else list(outs)
+    else:
+        outs = [np.empty((n,) + t) for t in outs_trailing]
+        for start in range(0, n, BLOCK_ROWS):
+            stop = min(start + BLOCK_ROWS, n)
+            results = kernel(*(r[start:stop] for r in rows))
+            for out, res in zip(outs, (results,) if single else results, strict=True):
+                out[start:stop] = res
     shaped = tuple(o.reshape(batch + t)[()] for o, t in zip(outs, outs_trailing, strict=True))
     return shaped[0] if single else shaped
