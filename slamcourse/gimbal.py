@@ -18,8 +18,6 @@ Like the rest of slamcourse the functions take radians; only the sliders speak d
 
 from __future__ import annotations
 
-import base64
-import io
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,6 +26,7 @@ from ._validation import as_array, check_positive
 from .euler import euler_zyx_to_matrix
 from .rotation import rotx, roty, rotz
 from .skew import hat
+from .widgets import Slider, SliderView, figure_png
 
 #: How close to pitch = ±90° the readout warns of gimbal lock (radians, = 1°).
 LOCK_MARGIN = np.deg2rad(1.0)
@@ -178,77 +177,34 @@ def readout_html(readout: GimbalReadout) -> str:
 
 
 def gimbal_png(yaw, pitch, roll, size=4.8, dpi=80) -> bytes:
-    """A PNG of :func:`slamcourse.plot.plot_gimbal` at (yaw, pitch, roll) in radians.
+    """A PNG of :func:`slamcourse.plot.plot_gimbal` at (yaw, pitch, roll) in radians."""
+    from .plot import plot_gimbal
 
-    Drawn on a pyplot-free matplotlib ``Figure`` with the Agg canvas, so it needs no backend and
-    leaves no open figure behind.
-    """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+    def draw(ax):
+        plot_gimbal(ax, yaw, pitch, roll)
+        ax.view_init(elev=VIEW[0], azim=VIEW[1])
 
-    from .plot import new_3d_axes, plot_gimbal
-
-    fig = Figure(figsize=(size, size), dpi=dpi)
-    FigureCanvasAgg(fig)
-    ax = new_3d_axes(fig, title=(f"yaw {np.rad2deg(yaw):.1f}°, pitch {np.rad2deg(pitch):.1f}°, "
-                                 f"roll {np.rad2deg(roll):.1f}°"))
-    plot_gimbal(ax, yaw, pitch, roll)
-    ax.view_init(elev=VIEW[0], azim=VIEW[1])
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png")
-    return buffer.getvalue()
+    title = (f"yaw {np.rad2deg(yaw):.1f}°, pitch {np.rad2deg(pitch):.1f}°, "
+             f"roll {np.rad2deg(roll):.1f}°")
+    return figure_png(draw, title=title, size=size, dpi=dpi)
 
 
-class GimbalView:
-    """The widgets of the interactive gimbal and the function that updates them.
-
-    Attributes
-    ----------
-    sliders : dict of str -> ipywidgets.FloatSlider
-        ``"yaw"``, ``"pitch"``, ``"roll"``, in degrees (descriptions ``"yaw (deg)"``, ...).
-    readout : ipywidgets.HTML
-        :func:`readout_html` of the current angles.
-    figure : ipywidgets.Output
-        Holds one PNG of the gimbal, replaced on every change.
-    layout : ipywidgets.HBox
-        Sliders and readout on the left, the figure on the right.
-    """
+class GimbalView(SliderView):
+    """The interactive gimbal: sliders ``"yaw"``, ``"pitch"``, ``"roll"`` in degrees, the
+    :func:`readout_html` of the current angles and the :func:`gimbal_png` drawing."""
 
     def __init__(self, yaw=30.0, pitch=20.0, roll=10.0, step=0.5):
-        import ipywidgets as widgets
-
-        start = {"yaw": yaw, "pitch": pitch, "roll": roll}
-        self.sliders = {
-            name: widgets.FloatSlider(
-                value=start[name], min=low, max=high, step=step, description=f"{name} (deg)",
-                continuous_update=False, readout_format=".1f",
-                style={"description_width": "80px"}, layout=widgets.Layout(width="340px"),
-            )
-            for name, (low, high) in SLIDER_LIMITS.items()
-        }
-        self.readout = widgets.HTML()
-        self.figure = widgets.Output(layout=widgets.Layout(width="400px", height="400px"))
-        self.layout = widgets.HBox(
-            [widgets.VBox([*self.sliders.values(), self.readout]), self.figure]
-        )
-        for slider in self.sliders.values():
-            slider.observe(self.update, names="value")
-        self.update()
+        spec = {name: Slider(low, high, step, "deg") for name, (low, high) in SLIDER_LIMITS.items()}
+        super().__init__(spec, {"yaw": yaw, "pitch": pitch, "roll": roll})
 
     def angles(self) -> np.ndarray:
         """The slider values as (yaw, pitch, roll) in radians."""
         return np.deg2rad([self.sliders[name].value for name in SLIDER_LIMITS])
 
-    def update(self, change=None) -> None:
-        """Recompute the readout and redraw the gimbal from the sliders (the observer)."""
+    def render(self) -> tuple[str, bytes]:
+        """Readout and drawing of the current angles."""
         yaw, pitch, roll = self.angles()
-        self.readout.value = readout_html(gimbal_readout(yaw, pitch, roll))
-        png = base64.b64encode(gimbal_png(yaw, pitch, roll)).decode("ascii")
-        self.figure.outputs = ({
-            "output_type": "display_data",
-            "data": {"image/png": png, "text/plain": "<gimbal figure>"},
-            "metadata": {},
-        },)
+        return readout_html(gimbal_readout(yaw, pitch, roll)), gimbal_png(yaw, pitch, roll)
 
 
 def gimbal_widget(yaw=30.0, pitch=20.0, roll=10.0):

@@ -22,8 +22,6 @@ Like the rest of slamcourse the functions take radians; only the sliders speak d
 
 from __future__ import annotations
 
-import base64
-import io
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,6 +29,7 @@ import numpy as np
 from ._validation import as_array, check_positive
 from .convert import convert
 from .transform import make_transform
+from .widgets import Slider, SliderView, figure_png
 
 #: Slider limits: angles in degrees (yaw, roll in [-180, 180], pitch in [-90, 90]), x, y, z in
 #: metres.
@@ -209,77 +208,34 @@ def draw_pose(ax, T, body_length=0.8, limit=VIEW_LIMIT):
 
 
 def pose_png(T, title=None, size=4.8, dpi=80) -> bytes:
-    """A PNG of :func:`draw_pose` at ``T``, drawn without pyplot (Agg canvas, no open figure)."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    from .plot import new_3d_axes
-
-    fig = Figure(figsize=(size, size), dpi=dpi)
-    FigureCanvasAgg(fig)
-    ax = new_3d_axes(fig, title=title, labels=("x [m]", "y [m]", "z [m]"))
-    draw_pose(ax, T)
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png")
-    return buffer.getvalue()
+    """A PNG of :func:`draw_pose` at ``T``."""
+    return figure_png(lambda ax: draw_pose(ax, T), title=title,
+                      labels=("x [m]", "y [m]", "z [m]"), size=size, dpi=dpi)
 
 
-class PoseView:
-    """The widgets of the pose viewer and the function that updates them.
-
-    Attributes
-    ----------
-    sliders : dict of str -> ipywidgets.FloatSlider
-        ``"yaw"``, ``"pitch"``, ``"roll"`` in degrees, ``"x"``, ``"y"``, ``"z"`` in metres.
-    readout : ipywidgets.HTML
-        :func:`pose_readout_html` of the current pose.
-    figure : ipywidgets.Output
-        Holds one PNG of the pose (:func:`pose_png`), replaced on every change.
-    layout : ipywidgets.HBox
-        Sliders and readout on the left, the figure on the right.
-    """
+class PoseView(SliderView):
+    """The pose viewer: sliders ``"yaw"``, ``"pitch"``, ``"roll"`` in degrees and ``"x"``,
+    ``"y"``, ``"z"`` in metres, the :func:`pose_readout_html` of the pose and its
+    :func:`pose_png` drawing."""
 
     def __init__(self, yaw=30.0, pitch=20.0, roll=10.0, x=1.2, y=0.8, z=1.0):
-        import ipywidgets as widgets
-
-        start = {"yaw": yaw, "pitch": pitch, "roll": roll, "x": x, "y": y, "z": z}
-        self.sliders = {
-            name: widgets.FloatSlider(
-                value=start[name], min=low, max=high,
-                step=0.5 if name in _ANGLES else 0.05,
-                description=f"{name} (deg)" if name in _ANGLES else f"{name} (m)",
-                continuous_update=False, readout_format=".1f" if name in _ANGLES else ".2f",
-                style={"description_width": "80px"}, layout=widgets.Layout(width="340px"),
-            )
-            for name, (low, high) in SLIDER_LIMITS.items()
-        }
-        self.readout = widgets.HTML()
-        self.figure = widgets.Output(layout=widgets.Layout(width="400px", height="400px"))
-        self.layout = widgets.HBox(
-            [widgets.VBox([*self.sliders.values(), self.readout]), self.figure]
-        )
-        for slider in self.sliders.values():
-            slider.observe(self.update, names="value")
-        self.update()
+        spec = {name: Slider(low, high, 0.5, "deg") if name in _ANGLES
+                else Slider(low, high, 0.05, "m", ".2f")
+                for name, (low, high) in SLIDER_LIMITS.items()}
+        super().__init__(spec, {"yaw": yaw, "pitch": pitch, "roll": roll, "x": x, "y": y, "z": z})
 
     def pose(self) -> tuple[float, ...]:
         """The slider values as (yaw, pitch, roll) in radians and (x, y, z) in metres."""
-        values = {name: slider.value for name, slider in self.sliders.items()}
+        values = self.values()
         angles = np.deg2rad([values[name] for name in _ANGLES])
         return (*(float(a) for a in angles), values["x"], values["y"], values["z"])
 
-    def update(self, change=None) -> None:
-        """Recompute the readout and redraw the pose from the sliders (the observer)."""
+    def render(self) -> tuple[str, bytes]:
+        """Readout and drawing of the current pose."""
         readout = pose_readout(*self.pose())
-        self.readout.value = pose_readout_html(readout)
         title = "yaw {:.1f}°, pitch {:.1f}°, roll {:.1f}°".format(
             *(self.sliders[name].value for name in _ANGLES))
-        png = base64.b64encode(pose_png(readout.T, title=title)).decode("ascii")
-        self.figure.outputs = ({
-            "output_type": "display_data",
-            "data": {"image/png": png, "text/plain": "<pose figure>"},
-            "metadata": {},
-        },)
+        return pose_readout_html(readout), pose_png(readout.T, title=title)
 
 
 def pose_viewer(yaw=30.0, pitch=20.0, roll=10.0, x=1.2, y=0.8, z=1.0):

@@ -34,6 +34,7 @@ from ._blocks import blockwise
 from ._validation import as_array, check_positive
 from .euler import LOCK_TOL, GimbalLockWarning, _matrix_to_euler_zyx_rows
 from .rotation import ROTATION_TOL, as_rotation_matrix
+from .rotvec import DEFAULT_AXIS  # the axis for the angle 0, as in matrix_to_axis_angle
 
 #: Smallest accepted quaternion norm, :math:`\sqrt{\text{smallest normal float64}}` (1.5e-154):
 #: below it :math:`|q|^2` underflows, so such a quaternion counts as zero.
@@ -47,10 +48,6 @@ MAX_NORM = math.sqrt(np.finfo(np.float64).max)
 #: its Taylor series :math:`1/2 - \theta^2/48`; the first omitted term, :math:`\theta^4/3840`,
 #: is below 3e-20 there, far under the rounding of the terms kept.
 TAYLOR_THRESHOLD = 1e-4
-
-#: The axis returned for the angle 0, where every axis describes the identity (the same as
-#: :func:`slamcourse.matrix_to_axis_angle`).
-DEFAULT_AXIS = np.array([1.0, 0.0, 0.0])
 
 #: Multiplying by this conjugates: :math:`q^* = [s, -v]`.
 _CONJUGATE = np.array([1.0, -1.0, -1.0, -1.0])
@@ -67,14 +64,24 @@ def _as_quat(q, name: str, allow_zero: bool = False) -> tuple[np.ndarray, np.nda
     """
     q = as_array(q, name, (4,))
     n2 = np.einsum("...i,...i->...", q, q)
-    inside = (n2 >= (0.0 if allow_zero else MIN_NORM * MIN_NORM)) & (n2 <= MAX_NORM * MAX_NORM)
-    if not inside.all():
-        _raise_norm_error(q, ~inside, name)
+    _check_norms(q, n2, name, allow_zero)
     return q, n2
 
 
-def _raise_norm_error(q, outside, name: str):
-    """Raise the ``ValueError`` for the first quaternion of ``q`` whose norm is ``outside``."""
+def _norms_checked_after():
+    """Floating-point warnings off, for a kernel that computes :math:`|q|^2` itself (saving a
+    pass over the input) before :func:`_check_norms` refuses the zero and too large
+    quaternions: those must not raise warnings first."""
+    return np.errstate(divide="ignore", over="ignore", invalid="ignore")
+
+
+def _check_norms(q, n2, name: str, allow_zero: bool = False):
+    """Raise the ``ValueError`` for the first quaternion of ``q`` whose squared norm ``n2`` is
+    out of range (see :func:`_as_quat`); return quietly if there is none."""
+    inside = (n2 >= (0.0 if allow_zero else MIN_NORM * MIN_NORM)) & (n2 <= MAX_NORM * MAX_NORM)
+    if inside.all():
+        return
+    outside = ~inside
     index = tuple(int(i) for i in np.argwhere(outside)[0])
     where = f" at index {index}" if index else ""
     norm = math.hypot(*q[index])
@@ -113,6 +120,11 @@ def _scalar_and_vector(s, factor, v):
     return q.T
 
 
+def _conjugate(q):
+    """:math:`q^* = [s, -v]` of arrays (..., 4); a zero of ``v`` stays 0 (not -0)."""
+    return q * _CONJUGATE + 0.0
+
+
 def _dot(a, b):
     """Row-wise dot product of (n, 3) arrays: :math:`a^T b`."""
     return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
@@ -136,8 +148,10 @@ def _first_component_positive(q):
     component is positive: the one with ``w > 0``, and when ``w = 0`` (an angle of exactly pi)
     the one whose axis has its first non-zero component positive."""
     w, x, y, z = q.T
-    first = np.where(w != 0.0, w, np.where(x != 0.0, x, np.where(y != 0.0, y, z)))
-    return np.copysign(1.0, first)[:, None] * q
+    first = w
+    if not w.all():  # some w = 0 exactly: those rows are decided by their axis
+        first = np.where(w != 0.0, w, np.where(x != 0.0, x, np.where(y != 0.0, y, z)))
+    return np.copysign(1.0, first)[:, None] * q + 0.0  # + 0.0: a flipped 0 is 0, not -0
 
 
 def _product_rows(qa, qb):
@@ -161,8 +175,8 @@ def _rotate_rows(q, norm2, p):
     return p + s[:, None] * (w * t + _cross(v, t))
 
 
-def _quat_to_matrix_rows(q, norm2):
-    r"""Kernel: the rotation matrix of ``q / |q|``; ``norm2`` is :math:`|q|^2`.
+def _quat_to_matrix_rows(q):
+    r"""Kernel: the rotation matrix of ``q / |q|``, and :math:`|q|^2` (for the caller's check).
 
     The diagonal is taken in the homogeneous form :math:`(w^2 + x^2 - y^2 - z^2) / |q|^2`
     rather than :math:`1 - 2(y^2 + z^2) / |q|^2`: the same in exact arithmetic, but the
@@ -171,17 +185,18 @@ def _quat_to_matrix_rows(q, norm2):
     """
     w, x, y, z = q.T
     ww, xx, yy, zz = w * w, x * x, y * y, z * z
+    a, b, c, d = ww + xx, yy + zz, ww - xx, yy - zz
+    norm2 = a + b
     inv = 1.0 / norm2
     t = inv + inv  # 2 / |q|^2
     xt, yt, zt = x * t, y * t, z * t
     xy, xz, yz = x * yt, x * zt, y * zt  # 2 xy / |q|^2, ...
     wx, wy, wz = w * xt, w * yt, w * zt
-    a, b, c, d = ww + xx, yy + zz, ww - xx, yy - zz
     R = np.empty((3, 3, q.shape[0]))  # entry-major, like _columns
     R[0, 0], R[0, 1], R[0, 2] = (a - b) * inv, xy - wz, xz + wy
     R[1, 0], R[1, 1], R[1, 2] = xy + wz, (c + d) * inv, yz - wx
     R[2, 0], R[2, 1], R[2, 2] = xz - wy, yz + wx, (c - d) * inv
-    return R.transpose(2, 0, 1)
+    return R.transpose(2, 0, 1), norm2
 
 
 def _norm3(v):
@@ -190,9 +205,8 @@ def _norm3(v):
 
     Only in that rare case is ``v`` first divided by its largest component.
     """
-    with np.errstate(over="ignore"):  # an overflow gives inf, caught by the test below
-        norm = np.sqrt(_dot(v, v))
-    if np.all((norm >= MIN_NORM) & (norm <= MAX_NORM)):
+    norm = np.sqrt(_dot(v, v))  # an overflow gives inf, caught by the test below
+    if ((norm >= MIN_NORM) & (norm <= MAX_NORM)).all():
         return norm
     largest = np.maximum(np.maximum(np.abs(v[:, 0]), np.abs(v[:, 1])), np.abs(v[:, 2]))
     u = v / np.where(largest > 0.0, largest, 1.0)[:, None]
@@ -207,6 +221,8 @@ def _quat_to_axis_angle_rows(q):
     norm_v = _norm3(v)
     angle = 2.0 * np.arctan2(norm_v, q[:, 0])
     has_axis = norm_v > 0.0
+    if has_axis.all():
+        return v / norm_v[:, None], angle
     axis = np.where(has_axis[:, None], v / np.where(has_axis, norm_v, 1.0)[:, None], DEFAULT_AXIS)
     return axis, angle
 
@@ -291,10 +307,11 @@ def _euler_zyx_to_quat_rows(yaw, pitch, roll):
     )
 
 
-def _quat_to_euler_zyx_rows(q, norm2, lock_tol):
+def _quat_to_euler_zyx_rows(q, lock_tol):
     """Kernel: (yaw, pitch, roll, locked) by the extraction of :mod:`slamcourse.euler` applied to
-    the rotation matrix of each quaternion."""
-    return _matrix_to_euler_zyx_rows(_quat_to_matrix_rows(q, norm2), lock_tol)
+    the rotation matrix of each quaternion, and :math:`|q|^2` (for the caller's check)."""
+    R, norm2 = _quat_to_matrix_rows(q)
+    return (*_matrix_to_euler_zyx_rows(R, lock_tol), norm2)
 
 
 def _slerp_rows(q0, q1, t):
@@ -306,7 +323,7 @@ def _slerp_rows(q0, q1, t):
     with :func:`rotvec_to_quat`'s kernel is accurate when ``q0`` and ``q1`` are close.
     """
     q0 = q0 / np.sqrt(_squared_norm(q0))[:, None]
-    relative = _product_rows(q0 * _CONJUGATE, q1)
+    relative = _product_rows(_conjugate(q0), q1)
     step = _rotvec_to_quat_rows(t[:, None] * _quat_to_rotvec_rows(relative))
     return _product_rows(q0, step)
 
@@ -358,7 +375,7 @@ def quat_conjugate(q):
     ValueError
         If ``q`` does not have shape (..., 4) or is not finite.
     """
-    return as_array(q, "q", (4,)) * _CONJUGATE
+    return _conjugate(as_array(q, "q", (4,)))
 
 
 def quat_norm(q):
@@ -426,7 +443,7 @@ def quat_inverse(q):
         which has no inverse.
     """
     q, n2 = _as_quat(q, "q")
-    return q * _CONJUGATE / n2[..., None]
+    return _conjugate(q) / n2[..., None]
 
 
 def quat_rotate(q, p):
@@ -505,7 +522,8 @@ def axis_angle_to_quat(axis, angle):
             f"axis: expected a non-zero axis for a non-zero angle, got a zero axis with angle "
             f"{np.broadcast_to(angle, bad.shape)[index]:g}{where}"
         )
-    return blockwise(_axis_angle_to_quat_rows, [(axis, 1), (angle, 0)], (4,))
+    with np.errstate(over="ignore"):  # an axis whose squares overflow is rescaled by _norm3
+        return blockwise(_axis_angle_to_quat_rows, [(axis, 1), (angle, 0)], (4,))
 
 
 def quat_to_axis_angle(q):
@@ -517,8 +535,9 @@ def quat_to_axis_angle(q):
     after replacing ``q`` by ``-q`` where ``w < 0`` (the same rotation), so θ is in [0, pi].
     The slides' :math:`\theta = 2 \arccos w` needs a unit quaternion and loses half the digits
     near θ = 0 (where :math:`w \approx 1`); ``atan2`` is accurate everywhere and, being a ratio,
-    works for any non-zero scale of ``q``. :math:`|v|` is computed with ``v`` divided by its
-    largest component first, so even a rotation by 1e-300 rad keeps its axis and angle.
+    works for any non-zero scale of ``q``. Where the squares of ``v`` would underflow,
+    :math:`|v|` is computed from ``v`` divided by its largest component, so even a rotation by
+    1e-300 rad keeps its axis and angle.
 
     Edge cases: at θ = 0 (``v = 0``) the axis is ``DEFAULT_AXIS`` = ``[1, 0, 0]``; at θ = pi
     exactly (``w = 0``), where ``n`` and ``-n`` are the same rotation, the axis has its first
@@ -581,12 +600,12 @@ def quat_to_rotvec(q):
     .. math:: \theta n = 2 \operatorname{atan2}(|v|, w)\, \frac{v}{|v|},
 
     the angle and axis of :func:`quat_to_axis_angle`. ``atan2`` keeps full relative precision
-    for tiny angles and near pi (``w`` near 0), and :math:`|v|` is taken with ``v`` scaled by
-    its largest component (no underflow), so the result is accurate to rounding at every angle
-    with no series needed; ``v = 0`` gives 0. Any non-zero scale of ``q`` gives the same result
-    (``atan2`` and ``v / |v|`` are ratios), so ``q`` need not be normalised. At θ = pi exactly
-    the vector has its first non-zero component positive; ``q`` and ``-q`` give the same
-    vector.
+    for tiny angles and near pi (``w`` near 0), and :math:`|v|` does not underflow (for tiny
+    ``v`` it is computed from ``v`` divided by its largest component), so the result is
+    accurate to rounding at every angle with no series needed; ``v = 0`` gives 0. Any
+    non-zero scale of ``q`` gives the same result (``atan2`` and ``v / |v|`` are ratios), so
+    ``q`` need not be normalised. At θ = pi exactly the vector has its first non-zero
+    component positive; ``q`` and ``-q`` give the same vector.
 
     Parameters
     ----------
@@ -640,8 +659,11 @@ def quat_to_matrix(q):
     ValueError
         On a wrong shape, non-finite values or a zero quaternion.
     """
-    q, norm2 = _as_quat(q, "q")
-    return blockwise(_quat_to_matrix_rows, [(q, 1), (norm2, 0)], (3, 3))
+    q = as_array(q, "q", (4,))
+    with _norms_checked_after():
+        R, norm2 = blockwise(_quat_to_matrix_rows, [(q, 1)], [(3, 3), ()])
+    _check_norms(q, norm2, "q")
+    return R
 
 
 def matrix_to_quat(R, tol: float = ROTATION_TOL):
@@ -754,9 +776,11 @@ def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
     GimbalLockWarning
         If any quaternion is at the lock.
     """
-    q, norm2 = _as_quat(q, "q")
+    q = as_array(q, "q", (4,))
     kernel = partial(_quat_to_euler_zyx_rows, lock_tol=check_positive(lock_tol, "lock_tol"))
-    yaw, pitch, roll, locked = blockwise(kernel, [(q, 1), (norm2, 0)], [(), (), (), ()])
+    with _norms_checked_after():
+        yaw, pitch, roll, locked, norm2 = blockwise(kernel, [(q, 1)], [(), (), (), (), ()])
+    _check_norms(q, norm2, "q")
     n_locked = np.count_nonzero(locked)
     if n_locked:
         warnings.warn(

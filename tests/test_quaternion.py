@@ -109,6 +109,19 @@ def test_conjugate_norm_and_inverse_by_hand():
     np.testing.assert_allclose(sc.quat_normalize(-q), -q / np.sqrt(30.0), rtol=EPS)  # sign kept
 
 
+def test_no_negative_zeros_from_sign_flips():
+    # a student reading [1, -0, -0, -0] would wonder; conjugates and flips keep zeros at +0
+    results = [
+        sc.quat_conjugate([1.0, 0.0, 0.0, 0.0]),
+        sc.quat_inverse([2.0, 0.0, 0.0, 0.0]),
+        sc.quat_to_axis_angle([0.0, 0.0, -1.0, 0.0])[0],
+        sc.quat_to_rotvec([-0.5, -0.5, 0.0, 0.0]),
+        sc.matrix_to_quat(np.diag([1.0, -1.0, -1.0])),
+    ]
+    for r in results:
+        assert not np.any(np.signbit(r) & (r == 0)), r
+
+
 def test_q_times_conjugate_is_the_squared_norm():
     q = random_quats(20)
     expected = np.zeros((20, 4))
@@ -388,6 +401,14 @@ def test_quat_to_euler_zyx_round_trip_and_ranges():
     pitch = rng.uniform(-1.5, 1.5, 50)
     got = sc.quat_to_euler_zyx(-3.0 * sc.euler_zyx_to_quat(yaw, pitch, roll))  # any scale, sign
     np.testing.assert_allclose(got, [yaw, pitch, roll], rtol=0, atol=1e-14)
+
+
+def test_quat_to_euler_zyx_is_the_matrix_extraction():
+    q = np.concatenate([random_quats(50), sc.euler_zyx_to_quat(1.0, np.pi / 2 - 1e-9, -0.5)[None]])
+    for got, expected in zip(
+        sc.quat_to_euler_zyx(q), sc.matrix_to_euler_zyx(sc.quat_to_matrix(q)), strict=True
+    ):
+        np.testing.assert_array_equal(got, expected)
 
 
 def test_quat_to_euler_zyx_at_gimbal_lock():
