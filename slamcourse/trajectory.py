@@ -27,8 +27,8 @@ import numpy as np
 from ._validation import as_array, check_positive
 from .euler import euler_zyx_to_matrix
 from .quaternion import matrix_to_quat, quat_to_matrix
-from .rotation import ROTATION_TOL, as_rotation_matrix
-from .transform import make_transform, transform_inverse
+from .rotation import ROTATION_TOL
+from .transform import as_transform, make_transform, transform_inverse
 
 __all__ = [
     "SAMPLE_DECIMALS",
@@ -192,14 +192,7 @@ def _check_trajectory(timestamps, poses, rigid_tol: float) -> tuple[np.ndarray, 
             f"timestamps: expected strictly increasing values, got timestamps[{i}] = "
             f"{float(timestamps[i])!r} after timestamps[{i - 1}] = {float(timestamps[i - 1])!r}"
         )
-    bottom = np.abs(poses[:, 3, :] - [0.0, 0.0, 0.0, 1.0]).max()
-    if bottom > rigid_tol:
-        raise ValueError(
-            f"poses: expected rigid transforms with last row [0, 0, 0, 1], got max deviation "
-            f"{bottom:.3g} > rigid_tol = {rigid_tol:g}"
-        )
-    as_rotation_matrix(poses[:, :3, :3], "poses[:, :3, :3]", rigid_tol)
-    return timestamps, poses
+    return timestamps, as_transform(poses, "poses", rigid_tol)
 
 
 def _formatter(decimals: int | None):

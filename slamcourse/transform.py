@@ -20,18 +20,19 @@ from .rotation import ROTATION_TOL, as_rotation_matrix
 _BOTTOM_ROW = np.array([0.0, 0.0, 0.0, 1.0])
 
 
-def _as_transform(T, tol: float) -> np.ndarray:
+def as_transform(T, name: str = "T", tol: float = ROTATION_TOL) -> np.ndarray:
     """``T`` as float64 SE(3) matrices: bottom row ``[0, 0, 0, 1]`` within ``tol``, top-left block
-    a rotation (:func:`slamcourse.rotation.as_rotation_matrix`), else ``ValueError``."""
-    T = as_array(T, "T", (4, 4))
+    a rotation (:func:`slamcourse.rotation.as_rotation_matrix`), else a ``ValueError`` that
+    names the argument ``name``. The one validator of transforms, shared by every module."""
+    T = as_array(T, name, (4, 4))
     bottom_error = np.abs(T[..., 3, :] - _BOTTOM_ROW)
     if np.any(bottom_error > tol):
         index = np.unravel_index(np.argmax(bottom_error.max(axis=-1)), T.shape[:-2])
         at = f" at index {tuple(int(i) for i in index)}" if index else ""
         raise ValueError(
-            f"T: expected bottom row [0, 0, 0, 1], got {T[index][3].tolist()}{at}"
+            f"{name}: expected bottom row [0, 0, 0, 1], got {T[index][3].tolist()}{at}"
         )
-    as_rotation_matrix(T[..., :3, :3], "T[..., :3, :3]", tol)
+    as_rotation_matrix(T[..., :3, :3], f"{name}[..., :3, :3]", tol)
     return T
 
 
@@ -103,7 +104,7 @@ def transform_inverse(T, tol: float = ROTATION_TOL):
     ValueError
         If ``T`` has the wrong shape, is not finite, or is not in SE(3).
     """
-    T = _as_transform(T, tol)
+    T = as_transform(T, "T", tol)
     Rt, t = np.swapaxes(T[..., :3, :3], -1, -2), T[..., :3, 3]
     T_inv = np.zeros(T.shape)
     T_inv[..., :3, :3] = Rt
@@ -137,7 +138,7 @@ def transform_points(T, p, tol: float = ROTATION_TOL):
         If ``T`` is not in SE(3), ``p`` is not (..., 3), a value is not finite, or the batch
         shapes do not broadcast.
     """
-    T = _as_transform(T, tol)
+    T = as_transform(T, "T", tol)
     p = as_array(p, "p", (3,))
     return blockwise(_transform_points_rows, [(T, 2), (p, 1)], (3,))
 
