@@ -5,9 +5,6 @@
 - 01.2 (implement) ``hat(a)``: the skew-symmetric matrix with ``hat(a) @ b == a x b``.
 - 01.3 (implement) ``angle_between(a, b)``: accurate also for nearly parallel vectors.
 - 01.4 (derive) the components of ``a x b`` from the determinant form, with sympy.
-
-:func:`sympy_answer` (a student's sympy expression, its symbols matched by name) is used by the
-derivation checks of other notebooks too.
 """
 
 from __future__ import annotations
@@ -19,7 +16,6 @@ import numpy as np
 from ..skew import hat
 from ._framework import (
     Mistake,
-    NotAttempted,
     NotYetRight,
     as_result_array,
     call,
@@ -27,57 +23,15 @@ from ._framework import (
     diagnose,
     exercise,
     fmt,
-    is_placeholder,
     student_function,
 )
+from ._symbolic import sympy_answer
 
 
 def _rot2(theta: float) -> np.ndarray:
     """The 2D rotation by ``theta``: ``[[cos, -sin], [sin, cos]]``."""
     c, s = math.cos(theta), math.sin(theta)
     return np.array([[c, -s], [s, c]])
-
-
-def sympy_answer(value, symbols, what: str):
-    """A student's sympy answer as a ``sympy.Matrix``, its symbols replaced by the check's.
-
-    A student may make ``a1`` with or without ``real=True``; two sympy symbols of one name but
-    other assumptions are different symbols, so every free symbol is replaced by the check's
-    symbol of the same name.
-
-    Parameters
-    ----------
-    value : sympy Matrix, expression, or list of them
-        What the student handed over.
-    symbols : iterable of sympy.Symbol
-        The symbols the task defines.
-    what : str
-        What the answer is, for the diagnosis ("your a x b").
-
-    Raises
-    ------
-    NotAttempted
-        For the placeholder.
-    NotYetRight
-        If ``value`` is no sympy expression or uses symbols the task does not define.
-    """
-    import sympy as sp
-
-    if is_placeholder(value):
-        raise NotAttempted
-    try:
-        expr = sp.Matrix(value) if isinstance(value, list | tuple | sp.MatrixBase) else \
-            sp.Matrix([sp.sympify(value, strict=True)])
-    except (TypeError, ValueError, sp.SympifyError):
-        raise NotYetRight(f"{what} should be a sympy expression, got {type(value).__name__}",
-                          "build it from sympy symbols, e.g. with sp.Matrix([...])") from None
-    by_name = {s.name: s for s in symbols}
-    unknown = sorted(s.name for s in expr.free_symbols if s.name not in by_name)
-    if unknown:
-        raise NotYetRight(f"{what} contains symbols the task does not define: "
-                          f"{', '.join(unknown)}",
-                          f"use only {', '.join(sorted(by_name))}")
-    return expr.xreplace({s: by_name[s.name] for s in expr.free_symbols})
 
 
 # --- 01.1 -------------------------------------------------------------------------------------

@@ -28,7 +28,7 @@ from ._framework import (
     is_placeholder,
     student_function,
 )
-from .nb01 import sympy_answer
+from ._symbolic import sympy_answer, vanishes
 
 # --- 02.1 -------------------------------------------------------------------------------------
 
@@ -48,38 +48,6 @@ def _euler_symbols():
     import sympy as sp
 
     return sp.symbols("yaw pitch roll", real=True)
-
-
-def vanishes(expr, angles) -> bool:
-    r"""True if the sympy expression (or matrix) ``expr`` is zero for all values of ``angles``.
-
-    Each :math:`\sin\alpha, \cos\alpha` becomes a pair of symbols :math:`s, c`, the result is
-    expanded into a polynomial and reduced modulo :math:`s^2 + c^2 - 1` (these polynomials form
-    a Groebner basis, so the remainder is zero exactly when the expression vanishes on the unit
-    circles). That is exact and fast where ``sp.simplify`` of a 3x3 product of rotations takes
-    seconds; an expression with other functions of the angles (``sin(2 a)``, ``tan a``) goes to
-    ``sp.trigsimp``.
-    """
-    import sympy as sp
-
-    terms = list(expr) if isinstance(expr, sp.MatrixBase) else [expr]
-    sines = sp.symbols(f"s0:{len(angles)}")
-    cosines = sp.symbols(f"c0:{len(angles)}")
-    to_polynomial = {}
-    for a, s, c in zip(angles, sines, cosines, strict=True):
-        to_polynomial[sp.sin(a)], to_polynomial[sp.cos(a)] = s, c
-    circles = [s**2 + c**2 - 1 for s, c in zip(sines, cosines, strict=True)]
-    for term in terms:
-        poly = sp.expand(sp.sympify(term).subs(to_polynomial))
-        if poly == 0:
-            continue
-        if poly.has(*angles):
-            if sp.trigsimp(sp.expand(term)) != 0:
-                return False
-            continue
-        if sp.reduced(poly, circles, *sines, *cosines)[1] != 0:
-            return False
-    return True
 
 
 def _diagnose_rotation(R, symbols) -> None:
