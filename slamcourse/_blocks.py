@@ -58,7 +58,7 @@ def blockwise(
     ]
     if n <= BLOCK_ROWS:  # one block: the kernel's own results are the outputs
         outs = kernel(*rows)
-        outs = [outs] if single else list(outs)
+        outs = [np.ascontiguousarray(o) for o in ((outs,) if single else outs)]
     else:
         outs = [np.empty((n,) + t) for t in outs_trailing]
         for start in range(0, n, BLOCK_ROWS):

@@ -157,13 +157,18 @@ def matrix_to_euler_zyx(R, tol: float = ROTATION_TOL, lock_tol: float = LOCK_TOL
     R = as_rotation_matrix(R, "R", tol)
     kernel = partial(_matrix_to_euler_zyx_rows, lock_tol=check_positive(lock_tol, "lock_tol"))
     yaw, pitch, roll, locked = blockwise(kernel, [(R, 2)], [(), (), (), ()])
+    warn_gimbal_lock(locked, "matrices", lock_tol)
+    return yaw, pitch, roll
+
+
+def warn_gimbal_lock(locked, what: str, lock_tol: float) -> None:
+    """One :class:`GimbalLockWarning` saying how many of the ``what`` were at the lock."""
     n_locked = np.count_nonzero(locked)
     if n_locked:
         warnings.warn(
-            f"{n_locked} of {np.size(locked)} matrices at gimbal lock (cos(pitch) < lock_tol = "
+            f"{n_locked} of {np.size(locked)} {what} at gimbal lock (cos(pitch) < lock_tol = "
             f"{lock_tol:g}): roll set to 0, yaw carries yaw - roll (pitch = +90 deg) or "
             "yaw + roll (pitch = -90 deg)",
             GimbalLockWarning,
-            stacklevel=2,
+            stacklevel=3,
         )
-    return yaw, pitch, roll

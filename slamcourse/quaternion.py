@@ -25,16 +25,15 @@ because its squared norm overflows. Both are ``ValueError``.
 from __future__ import annotations
 
 import math
-import warnings
 from functools import partial
 
 import numpy as np
 
 from ._blocks import blockwise
 from ._validation import as_array, check_positive
-from .euler import LOCK_TOL, GimbalLockWarning, _matrix_to_euler_zyx_rows
+from .euler import LOCK_TOL, _matrix_to_euler_zyx_rows, warn_gimbal_lock
 from .rotation import ROTATION_TOL, as_rotation_matrix
-from .rotvec import DEFAULT_AXIS  # the axis for the angle 0, as in matrix_to_axis_angle
+from .rotvec import DEFAULT_AXIS, as_axis_angle, as_rotvec  # DEFAULT_AXIS: the axis at angle 0
 
 #: Smallest accepted quaternion norm, :math:`\sqrt{\text{smallest normal float64}}` (1.5e-154):
 #: below it :math:`|q|^2` underflows, so such a quaternion counts as zero.
@@ -511,17 +510,7 @@ def axis_angle_to_quat(axis, angle):
     ValueError
         On wrong shapes, non-finite values, or a zero axis with a non-zero angle.
     """
-    axis = as_array(axis, "axis", (3,))
-    angle = as_array(angle, "angle")
-    zero_axis = (axis[..., 0] == 0.0) & (axis[..., 1] == 0.0) & (axis[..., 2] == 0.0)
-    bad = zero_axis & (angle != 0.0)
-    if np.any(bad):
-        index = tuple(int(i) for i in np.argwhere(bad)[0])
-        where = f" (first at index {index})" if index else ""
-        raise ValueError(
-            f"axis: expected a non-zero axis for a non-zero angle, got a zero axis with angle "
-            f"{np.broadcast_to(angle, bad.shape)[index]:g}{where}"
-        )
+    axis, angle = as_axis_angle(axis, angle)
     with np.errstate(over="ignore"):  # an axis whose squares overflow is rescaled by _norm3
         return blockwise(_axis_angle_to_quat_rows, [(axis, 1), (angle, 0)], (4,))
 
@@ -576,7 +565,7 @@ def rotvec_to_quat(v):
     Parameters
     ----------
     v : array_like, shape (..., 3)
-        Rotation vectors (radians), any length.
+        Rotation vectors (radians), any length up to ``MAX_ROTVEC_NORM`` = 1e150.
 
     Returns
     -------
@@ -586,10 +575,10 @@ def rotvec_to_quat(v):
     Raises
     ------
     ValueError
-        If ``v`` does not have shape (..., 3) or is not finite.
+        If ``v`` does not have shape (..., 3), is not finite, or has a component beyond
+        ``MAX_ROTVEC_NORM``.
     """
-    v = as_array(v, "v", (3,))
-    return blockwise(_rotvec_to_quat_rows, [(v, 1)], (4,))
+    return blockwise(_rotvec_to_quat_rows, [(as_rotvec(v), 1)], (4,))
 
 
 def quat_to_rotvec(q):
@@ -781,15 +770,7 @@ def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
     with _norms_checked_after():
         yaw, pitch, roll, locked, norm2 = blockwise(kernel, [(q, 1)], [(), (), (), (), ()])
     _check_norms(q, norm2, "q")
-    n_locked = np.count_nonzero(locked)
-    if n_locked:
-        warnings.warn(
-            f"{n_locked} of {np.size(locked)} quaternions at gimbal lock (cos(pitch) < lock_tol = "
-            f"{lock_tol:g}): roll set to 0, yaw carries yaw - roll (pitch = +90 deg) or "
-            "yaw + roll (pitch = -90 deg)",
-            GimbalLockWarning,
-            stacklevel=2,
-        )
+    warn_gimbal_lock(locked, "quaternions", lock_tol)
     return yaw, pitch, roll
 
 

@@ -177,6 +177,33 @@ def _matrix_to_rotvec_rows(R):
     return np.array([c * angle for c in axis]).T
 
 
+def as_rotvec(v, name: str = "v") -> np.ndarray:
+    """``v`` as float64 rotation vectors (..., 3), refused beyond ``MAX_ROTVEC_NORM``."""
+    v = as_array(v, name, (3,))
+    largest = max(v.max(initial=0.0), -v.min(initial=0.0))
+    if largest > MAX_ROTVEC_NORM:
+        raise ValueError(
+            f"{name}: expected components below {MAX_ROTVEC_NORM:g} rad, got {largest:g}"
+        )
+    return v
+
+
+def as_axis_angle(axis, angle) -> tuple[np.ndarray, np.ndarray]:
+    """``axis`` (..., 3) and ``angle`` (...) as float64; a zero axis only with the angle 0."""
+    axis = as_array(axis, "axis", (3,))
+    angle = as_array(angle, "angle")
+    zero_axis = (axis[..., 0] == 0.0) & (axis[..., 1] == 0.0) & (axis[..., 2] == 0.0)
+    bad = zero_axis & (angle != 0.0)
+    if np.any(bad):
+        index = tuple(int(i) for i in np.argwhere(bad)[0])
+        where = f" (first at index {index})" if index else ""
+        raise ValueError(
+            f"axis: expected a non-zero axis for a non-zero angle, got a zero axis with angle "
+            f"{np.broadcast_to(angle, bad.shape)[index]:g}{where}"
+        )
+    return axis, angle
+
+
 def rotvec_to_matrix(v):
     r"""Rotation matrix of a rotation vector ``v = θ n`` (Rodrigues' formula).
 
@@ -209,11 +236,7 @@ def rotvec_to_matrix(v):
         If ``v`` does not have shape (..., 3), is not finite, or has a component beyond
         ``MAX_ROTVEC_NORM``.
     """
-    v = as_array(v, "v", (3,))
-    largest = max(v.max(initial=0.0), -v.min(initial=0.0))
-    if largest > MAX_ROTVEC_NORM:
-        raise ValueError(f"v: expected components below {MAX_ROTVEC_NORM:g} rad, got {largest:g}")
-    return blockwise(_rotvec_to_matrix_rows, [(v, 1)], (3, 3))
+    return blockwise(_rotvec_to_matrix_rows, [(as_rotvec(v), 1)], (3, 3))
 
 
 def axis_angle_to_matrix(axis, angle):
@@ -244,17 +267,7 @@ def axis_angle_to_matrix(axis, angle):
     ValueError
         On wrong shapes, non-finite values, or a zero axis with a non-zero angle.
     """
-    axis = as_array(axis, "axis", (3,))
-    angle = as_array(angle, "angle")
-    zero_axis = ~np.any(axis != 0.0, axis=-1)
-    bad = zero_axis & (angle != 0.0)
-    if np.any(bad):
-        index = tuple(int(i) for i in np.argwhere(bad)[0])
-        where = f" (first at index {index})" if index else ""
-        raise ValueError(
-            f"axis: expected a non-zero axis for a non-zero angle, got a zero axis with angle "
-            f"{np.broadcast_to(angle, bad.shape)[index]:g}{where}"
-        )
+    axis, angle = as_axis_angle(axis, angle)
     return blockwise(_axis_angle_to_matrix_rows, [(axis, 1), (angle, 0)], (3, 3))
 
 

@@ -698,3 +698,13 @@ def test_bad_rotation_matrices_are_refused():
     with pytest.raises(ValueError, match=r"^R: expected a rotation matrix \(R\^T R = I\), got "
                                          r"\|\|R\^T R - I\|\|_F = 0\.14"):  # fmt: skip
         sc.matrix_to_quat(np.stack([np.eye(3), sheared]))
+
+
+def test_rotvec_to_quat_refuses_a_vector_whose_square_overflows():
+    with pytest.raises(ValueError, match=r"^v: expected components below 1e\+150 rad, got 1e\+200"):
+        sc.rotvec_to_quat([1e200, 0.0, 0.0])
+
+
+def test_small_batches_come_back_c_contiguous():
+    q = sc.rotvec_to_quat(np.full((5, 3), 0.1))
+    assert q.flags.c_contiguous and sc.quat_to_matrix(q).flags.c_contiguous
