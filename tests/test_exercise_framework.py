@@ -7,13 +7,20 @@ from slamcourse.exercises import _framework as fw
 from slamcourse.exercises import check
 
 
-@fw.exercise("99.1", kind="implement", todo="write double(v)", verified="double works",
-             hint="multiply by two")
 def _check_double(answer):
     f = fw.student_function(answer, "double")
     v = np.array([1.0, -2.0, 3.0])
     got = fw.as_result_array(fw.call(f, v), (3,), "double(v)")
     fw.diagnose(got, 2 * v, [fw.Mistake(-2 * v, "the sign is flipped", "no minus")], "for v")
+
+
+@pytest.fixture(autouse=True, scope="module")
+def registered_example():
+    """Exercise 99.1, registered for these tests only (the course's registry stays as it is)."""
+    fw.exercise("99.1", kind="implement", todo="write double(v)", verified="double works",
+                hint="multiply by two")(_check_double)
+    yield
+    del fw.REGISTRY["99.1"]
 
 
 def right(v):
