@@ -1,11 +1,29 @@
-"""The one speed mechanism of slamcourse: element-wise kernels run over cache-sized blocks.
+"""The one speed mechanism of slamcourse: element-wise kernels, run on blocks of rows or one row.
 
-Every conversion is written once, as a *kernel*: plain numpy ufunc arithmetic on arrays of shape
-``(n, ...)`` that reads like the formula on the slide. :func:`blockwise` broadcasts the inputs
-over their leading (batch) axes, flattens them to rows, and feeds the kernel ``BLOCK_ROWS`` rows
-at a time, so that the temporaries of a long formula stay in the CPU cache instead of streaming
-through main memory once per operation. The results are written into preallocated outputs, so a
-conversion of N rotations needs little more memory than its input and output.
+Every conversion is written once, as a *kernel*: plain element-wise arithmetic that reads like
+the formula on the slide. A kernel sees its inputs entry by entry: a 3-vector is the sequence
+``(x, y, z)``, a 3 x 3 matrix the nested ``R[i][j]``, a scalar just itself, and it returns its
+results the same way (a matrix as a nested list of its nine entries). Each entry is a *column*:
+
+- for a batch, :func:`blockwise` broadcasts the inputs over their leading (batch) axes, flattens
+  them to rows and feeds the kernel ``BLOCK_ROWS`` rows at a time, so each entry is a numpy array
+  of up to ``BLOCK_ROWS`` values and every step of the formula is one vectorised ufunc call;
+  blocks keep the temporaries of a long formula in the CPU cache instead of streaming them
+  through main memory once per operation, and the results go straight into preallocated
+  outputs, so a conversion of N rotations needs little more memory than its input and output;
+- for a single item, each entry is a plain Python ``float``: the same formula then costs a few
+  dozen float operations instead of a few dozen ufunc calls of about a microsecond each.
+
+The two give the same bits: ``+ - * /`` and ``sqrt`` are correctly rounded IEEE operations in
+both, and the transcendental functions below (``sin``, ``cos``, ``arctan2``) are numpy's for a
+float too. A kernel uses only arithmetic, comparisons, ``&``/``|``, the builtin ``abs`` and the
+functions of this module, and guards its divisions with :func:`where` (a single row is Python
+arithmetic, where dividing by zero raises).
+
+Some functions refuse bad rows only after their kernel has run (a zero quaternion, found from the
+:math:`|q|^2` the kernel computes anyway, which saves a pass over the input). Such rows may give
+inf or NaN inside the kernel, so floating-point warnings are off there; Python floats raise no
+such warnings, and :func:`reciprocal` gives the same inf.
 """
 
 from __future__ import annotations
@@ -20,51 +38,135 @@ import numpy as np
 BLOCK_ROWS = 8192
 
 
+# --- element-wise functions for kernels: a column is an array (a block) or a float (one row) --
+
+
+def where(condition, a, b):
+    """``a`` where ``condition`` holds, else ``b`` (``numpy.where``; for one row ``a if
+    condition else b``). Both are evaluated: guard a division by selecting a safe divisor."""
+    if isinstance(condition, np.ndarray):
+        return np.where(condition, a, b)
+    return a if condition else b
+
+
+def all_true(condition) -> bool:
+    """Whether ``condition`` holds in every row (for a kernel's shortcut of a rare case)."""
+    return bool(condition.all()) if isinstance(condition, np.ndarray) else bool(condition)
+
+
+def sqrt(x):
+    """:math:`\\sqrt{x}`, correctly rounded (IEEE) for an array and a float alike."""
+    return np.sqrt(x) if isinstance(x, np.ndarray) else math.sqrt(x)
+
+
+def sin(x):
+    """:math:`\\sin x` by numpy, also for one row (so both give the same bits)."""
+    return np.sin(x) if isinstance(x, np.ndarray) else float(np.sin(x))
+
+
+def cos(x):
+    """:math:`\\cos x` by numpy, also for one row (so both give the same bits)."""
+    return np.cos(x) if isinstance(x, np.ndarray) else float(np.cos(x))
+
+
+def arctan2(y, x):
+    """The angle of the point ``(x, y)`` in (-pi, pi], by numpy, also for one row."""
+    if isinstance(y, np.ndarray) or isinstance(x, np.ndarray):
+        return np.arctan2(y, x)
+    return float(np.arctan2(y, x))
+
+
+def maximum(a, b):
+    """The larger of ``a`` and ``b``, row by row."""
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return np.maximum(a, b)
+    return a if a >= b else b
+
+
+def copysign(magnitude, sign):
+    """``|magnitude|`` with the sign (bit) of ``sign``, row by row."""
+    if isinstance(magnitude, np.ndarray) or isinstance(sign, np.ndarray):
+        return np.copysign(magnitude, sign)
+    return math.copysign(magnitude, sign)
+
+
+def reciprocal(x):
+    """:math:`1 / x`, with :math:`1 / 0 = \\infty` for one row as for arrays: for a kernel whose
+    caller refuses the rows with ``x = 0`` after the kernel has run."""
+    if isinstance(x, np.ndarray) or x != 0.0:
+        return 1.0 / x
+    return math.copysign(math.inf, x)
+
+
+# --- running a kernel --------------------------------------------------------------------------
+
+
+def _entry(nested, index: tuple[int, ...]):
+    """``nested[i][j]...`` for ``index = (i, j, ...)``."""
+    for i in index:
+        nested = nested[i]
+    return nested
+
+
+def _one_row(kernel, inputs, batch, outs_trailing, single):
+    """Run ``kernel`` on the single item of every input, as Python floats."""
+    items = [(a if a.ndim == k else a.reshape(a.shape[a.ndim - k :])).tolist() for a, k in inputs]
+    results = kernel(*items)
+    outs = []
+    for result, t in zip((results,) if single else results, outs_trailing, strict=True):
+        out = np.array(result, dtype=np.float64) if t else np.float64(result)
+        outs.append(out.reshape(batch + t) if batch else out)
+    return tuple(outs)
+
+
+def _blocks_of_rows(kernel, inputs, batch, outs_trailing, single):
+    """Run ``kernel`` over ``BLOCK_ROWS`` rows at a time, writing into preallocated outputs."""
+    n = math.prod(batch)
+    rows = [
+        np.broadcast_to(a, batch + a.shape[a.ndim - k :]).reshape((n,) + a.shape[a.ndim - k :])
+        for a, k in inputs
+    ]
+    outs = [np.empty((n,) + t) for t in outs_trailing]
+    entry_major = [np.moveaxis(o, 0, -1) for o in outs]  # out[..., i, j] as [i, j][rows]
+    with np.errstate(all="ignore"):  # rows the caller refuses afterwards may give inf or NaN
+        for start in range(0, n, BLOCK_ROWS):
+            stop = min(start + BLOCK_ROWS, n)
+            results = kernel(*(np.moveaxis(r[start:stop], 0, -1) for r in rows))
+            results = (results,) if single else results
+            for out, result, t in zip(entry_major, results, outs_trailing, strict=True):
+                for index in np.ndindex(t):
+                    out[index][start:stop] = _entry(result, index)
+    return tuple(o.reshape(batch + t)[()] for o, t in zip(outs, outs_trailing, strict=True))
+
+
 def blockwise(
-    kernel: Callable[..., np.ndarray | tuple[np.ndarray, ...]],
+    kernel: Callable,
     inputs: Sequence[tuple[np.ndarray, int]],
     out_trailing: tuple[int, ...] | Sequence[tuple[int, ...]],
 ):
-    """Evaluate ``kernel`` over broadcast inputs, block by block.
+    """Evaluate ``kernel`` over broadcast inputs: block by block, or on one row of floats.
 
     Parameters
     ----------
     kernel : callable
-        ``kernel(*rows)`` takes one array of shape ``(n, *trailing_i)`` per input and returns one
-        array (or a tuple of arrays) of shape ``(n, *out_trailing_j)``.
+        ``kernel(*inputs)`` takes each input entry-major (a vector as ``(x, y, z)``, a matrix as
+        ``R[i][j]``, a scalar as itself; every entry a column of rows, see the module docstring)
+        and returns one result (or a tuple of them) in the same form.
     inputs : sequence of (array, int)
         Each input with the number of its trailing (non-batch) axes, e.g. ``(R, 2)`` for
         matrices, ``(v, 1)`` for vectors, ``(angle, 0)`` for scalars. Leading axes broadcast.
     out_trailing : tuple of int, or sequence of them
-        The trailing shape of the output, or one per output when the kernel returns a tuple.
+        The trailing shape of the result, or one per result when the kernel returns a tuple.
 
     Returns
     -------
     numpy.ndarray or tuple of numpy.ndarray
-        Arrays of shape ``batch + out_trailing``; a 0-d result is returned as a numpy scalar.
+        Float64 arrays of shape ``batch + out_trailing``; a 0-d result is a numpy scalar.
     """
-    single = len(out_trailing) == 0 or isinstance(out_trailing[0], int)
-    outs_trailing = [tuple(out_trailing)] if single else [tuple(t) for t in out_trailing]
-
-    batches = [a.shape[: a.ndim - k] for a, k in inputs]
-    same = all(b == batches[0] for b in batches)
-    batch = batches[0] if same else np.broadcast_shapes(*batches)
-    n = math.prod(batch)
-    rows = [
-        (a if same else np.broadcast_to(a, batch + a.shape[a.ndim - k :])).reshape(
-            (n,) + a.shape[a.ndim - k :]
-        )
-        for a, k in inputs
-    ]
-    if n <= BLOCK_ROWS:  # one block: the kernel's own results are the outputs
-        outs = kernel(*rows)
-        outs = [np.ascontiguousarray(o) for o in ((outs,) if single else outs)]
-    else:
-        outs = [np.empty((n,) + t) for t in outs_trailing]
-        for start in range(0, n, BLOCK_ROWS):
-            stop = min(start + BLOCK_ROWS, n)
-            results = kernel(*(r[start:stop] for r in rows))
-            for out, res in zip(outs, (results,) if single else results, strict=True):
-                out[start:stop] = res
-    shaped = tuple(o.reshape(batch + t)[()] for o, t in zip(outs, outs_trailing, strict=True))
-    return shaped[0] if single else shaped
+    single = not out_trailing or isinstance(out_trailing[0], int)
+    outs_trailing = [out_trailing] if single else out_trailing
+    batches = {a.shape[: a.ndim - k] for a, k in inputs}
+    batch = batches.pop() if len(batches) == 1 else np.broadcast_shapes(*batches)
+    run = _one_row if math.prod(batch) == 1 else _blocks_of_rows
+    outs = run(kernel, inputs, batch, outs_trailing, single)
+    return outs[0] if single else outs

@@ -8,12 +8,33 @@ the arrays they are given and always return new ones.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 
 def _shape_text(trailing: tuple[int, ...]) -> str:
     """Render a trailing shape as ``(..., 3, 3)``."""
     return "(" + ", ".join(["..."] + [str(n) for n in trailing]) + ")"
+
+
+#: Up to this many values, finiteness is tested in Python (the same test, without the
+#: microseconds of a ufunc call on a tiny array).
+_FEW_VALUES = 16
+
+
+def _all_finite(arr: np.ndarray) -> bool:
+    """Whether no value of ``arr`` is NaN or infinite."""
+    if arr.size <= _FEW_VALUES:
+        return all(map(math.isfinite, arr.ravel().tolist()))
+    return bool(np.isfinite(arr).all())
+
+
+def largest_magnitude(arr: np.ndarray) -> float:
+    """The largest :math:`|x|` of the (finite) values of ``arr``; 0 for an empty array."""
+    if arr.size <= _FEW_VALUES:
+        return max(map(abs, arr.ravel().tolist()), default=0.0)
+    return float(np.abs(arr).max(initial=0.0))
 
 
 def as_array(value, name: str, trailing: tuple[int, ...] = ()) -> np.ndarray:
@@ -50,7 +71,7 @@ def as_array(value, name: str, trailing: tuple[int, ...] = ()) -> np.ndarray:
         raise ValueError(
             f"{name}: expected shape {_shape_text(trailing)}, got {arr.shape}"
         )
-    if not np.all(np.isfinite(arr)):
+    if not _all_finite(arr):
         bad = ~np.isfinite(arr)
         first = tuple(int(i) for i in np.argwhere(bad)[0])
         raise ValueError(
@@ -63,6 +84,6 @@ def as_array(value, name: str, trailing: tuple[int, ...] = ()) -> np.ndarray:
 def check_positive(value: float, name: str) -> float:
     """Return a tolerance or threshold after checking that it is a finite number > 0."""
     value = float(value)
-    if not (np.isfinite(value) and value > 0):
+    if not (math.isfinite(value) and value > 0):
         raise ValueError(f"{name}: expected a finite number > 0, got {value}")
     return value

@@ -17,12 +17,13 @@ yaw + roll (pitch = -90°), so the angles are not unique there.
 
 from __future__ import annotations
 
+import math
 import warnings
 from functools import partial
 
 import numpy as np
 
-from ._blocks import blockwise
+from ._blocks import arctan2, blockwise, copysign, cos, sin, sqrt, where
 from ._validation import as_array, check_positive
 from .rotation import ROTATION_TOL, as_rotation_matrix
 
@@ -39,24 +40,24 @@ class GimbalLockWarning(UserWarning):
 
 def _euler_zyx_to_matrix_rows(yaw, pitch, roll):
     """Kernel: the entries of ``Rz(yaw) Ry(pitch) Rx(roll)`` (see the module docstring)."""
-    cy, sy = np.cos(yaw), np.sin(yaw)
-    cp, sp = np.cos(pitch), np.sin(pitch)
-    cr, sr = np.cos(roll), np.sin(roll)
+    cy, sy = cos(yaw), sin(yaw)
+    cp, sp = cos(pitch), sin(pitch)
+    cr, sr = cos(roll), sin(roll)
     spsr, spcr = sp * sr, sp * cr
-    R = np.empty((3, 3, len(yaw)))  # entry by entry, each a contiguous row of n values
-    R[0, 0], R[0, 1], R[0, 2] = cy * cp, cy * spsr - sy * cr, cy * spcr + sy * sr
-    R[1, 0], R[1, 1], R[1, 2] = sy * cp, sy * spsr + cy * cr, sy * spcr - cy * sr
-    R[2, 0], R[2, 1], R[2, 2] = -sp, cp * sr, cp * cr
-    return np.moveaxis(R, 2, 0)  # a (n, 3, 3) view; blockwise copies it into place
+    return [
+        [cy * cp, cy * spsr - sy * cr, cy * spcr + sy * sr],
+        [sy * cp, sy * spsr + cy * cr, sy * spcr - cy * sr],
+        [-sp, cp * sr, cp * cr],
+    ]
 
 
 def _without_minus_pi(angle):
     """Map -pi (what ``atan2(-0.0, x < 0)`` returns) to +pi, so angles lie in (-pi, pi]."""
-    return np.where(angle == -np.pi, np.pi, angle)
+    return where(angle == -math.pi, math.pi, angle)
 
 
 def _matrix_to_euler_zyx_rows(R, lock_tol):
-    r"""Kernel: (yaw, pitch, roll, locked) of rotation matrices ``R`` (n, 3, 3).
+    r"""Kernel: (yaw, pitch, roll, locked) of rotation matrices ``R[i][j]``.
 
     Away from the lock: :math:`c_p = \sqrt{R_{00}^2 + R_{10}^2}`,
     :math:`p = \operatorname{atan2}(-R_{20}, c_p)`, :math:`y = \operatorname{atan2}(R_{10}, R_{00})`
@@ -66,16 +67,15 @@ def _matrix_to_euler_zyx_rows(R, lock_tol):
     At the lock (:math:`c_p <` ``lock_tol``): :math:`r = 0`, :math:`p = \pm\pi/2` (the sign of
     :math:`-R_{20}`) and :math:`y = \operatorname{atan2}(-R_{01}, R_{11})`.
     """
-    r00, r10, r20 = R[:, 0, 0], R[:, 1, 0], R[:, 2, 0]
-    r01, r11, r02, r12 = R[:, 0, 1], R[:, 1, 1], R[:, 0, 2], R[:, 1, 2]
-    cos_pitch = np.sqrt(r00 * r00 + r10 * r10)
+    (r00, r01, r02), (r10, r11, r12), (r20, _, _) = R
+    cos_pitch = sqrt(r00 * r00 + r10 * r10)
     locked = cos_pitch < lock_tol
     # cos and sin of yaw = atan2(r10, r00), without evaluating cos and sin
-    inv = 1.0 / np.where(locked, 1.0, cos_pitch)
+    inv = 1.0 / where(locked, 1.0, cos_pitch)
     cy, sy = r00 * inv, r10 * inv
-    yaw = np.where(locked, np.arctan2(-r01, r11), np.arctan2(r10, r00))
-    pitch = np.where(locked, np.copysign(0.5 * np.pi, -r20), np.arctan2(-r20, cos_pitch))
-    roll = np.where(locked, 0.0, np.arctan2(sy * r02 - cy * r12, cy * r11 - sy * r01))
+    yaw = arctan2(where(locked, -r01, r10), where(locked, r11, r00))
+    pitch = where(locked, copysign(0.5 * math.pi, -r20), arctan2(-r20, cos_pitch))
+    roll = where(locked, 0.0, arctan2(sy * r02 - cy * r12, cy * r11 - sy * r01))
     return _without_minus_pi(yaw), pitch, _without_minus_pi(roll), locked
 
 

@@ -29,11 +29,22 @@ from functools import partial
 
 import numpy as np
 
-from ._blocks import blockwise
+from ._blocks import (
+    all_true,
+    arctan2,
+    blockwise,
+    copysign,
+    cos,
+    maximum,
+    reciprocal,
+    sin,
+    sqrt,
+    where,
+)
 from ._validation import as_array, check_positive
 from .euler import LOCK_TOL, _matrix_to_euler_zyx_rows, warn_gimbal_lock
-from .rotation import ROTATION_TOL, as_rotation_matrix
-from .rotvec import DEFAULT_AXIS, as_axis_angle, as_rotvec  # DEFAULT_AXIS: the axis at angle 0
+from .rotation import ROTATION_TOL, _dot, as_rotation_matrix
+from .rotvec import _DEFAULT_AXIS, _unit_and_norm, as_axis_angle, as_rotvec
 
 #: Smallest accepted quaternion norm, :math:`\sqrt{\text{smallest normal float64}}` (1.5e-154):
 #: below it :math:`|q|^2` underflows, so such a quaternion counts as zero.
@@ -48,9 +59,7 @@ MAX_NORM = math.sqrt(np.finfo(np.float64).max)
 #: is below 3e-20 there, far under the rounding of the terms kept.
 TAYLOR_THRESHOLD = 1e-4
 
-#: Multiplying by this conjugates: :math:`q^* = [s, -v]`.
-_CONJUGATE = np.array([1.0, -1.0, -1.0, -1.0])
-
+_MIN_NORM2, _MAX_NORM2 = MIN_NORM * MIN_NORM, MAX_NORM * MAX_NORM  # the limits on |q|^2
 
 # --- validation ----------------------------------------------------------------------------
 
@@ -67,111 +76,86 @@ def _as_quat(q, name: str, allow_zero: bool = False) -> tuple[np.ndarray, np.nda
     return q, n2
 
 
-def _norms_checked_after():
-    """Floating-point warnings off, for a kernel that computes :math:`|q|^2` itself (saving a
-    pass over the input) before :func:`_check_norms` refuses the zero and too large
-    quaternions: those must not raise warnings first."""
-    return np.errstate(divide="ignore", over="ignore", invalid="ignore")
-
-
 def _check_norms(q, n2, name: str, allow_zero: bool = False):
     """Raise the ``ValueError`` for the first quaternion of ``q`` whose squared norm ``n2`` is
-    out of range (see :func:`_as_quat`); return quietly if there is none."""
-    inside = (n2 >= (0.0 if allow_zero else MIN_NORM * MIN_NORM)) & (n2 <= MAX_NORM * MAX_NORM)
-    if inside.all():
+    out of range (see :func:`_as_quat`); return quietly if there is none. ``n2`` may have the
+    batch shape of ``q`` broadcast with other inputs."""
+    inside = (n2 >= (0.0 if allow_zero else _MIN_NORM2)) & (n2 <= _MAX_NORM2)
+    if all_true(inside):
         return
-    outside = ~inside
-    index = tuple(int(i) for i in np.argwhere(outside)[0])
-    where = f" at index {index}" if index else ""
-    norm = math.hypot(*q[index])
+    index = tuple(int(i) for i in np.argwhere(~inside)[0])
+    at = f" at index {index}" if index else ""
+    norm = math.hypot(*np.broadcast_to(q, np.shape(n2) + (4,))[index])
     if norm < MIN_NORM:
         raise ValueError(
-            f"{name}: zero quaternion{where}: expected a norm of at least {MIN_NORM:.3g}, "
+            f"{name}: zero quaternion{at}: expected a norm of at least {MIN_NORM:.3g}, "
             f"got {norm:.3g} (the zero quaternion is no rotation and has no inverse)"
         )
     raise ValueError(
-        f"{name}: quaternion too large{where}: expected a norm of at most {MAX_NORM:.3g} "
+        f"{name}: quaternion too large{at}: expected a norm of at most {MAX_NORM:.3g} "
         f"(its square must not overflow), got {norm:.3g}"
     )
 
 
-# --- kernels: plain formulas on rows (n, ...), run by blockwise ------------------------------
-
-
-def _columns(*cols) -> np.ndarray:
-    """The arrays ``cols`` (each (n,)) side by side, as an (n, len(cols)) array.
-
-    Kernels fill their results component by component: stored component-major, each is one
-    contiguous write, and the (n, k) result is a transposed view.
-    """
-    out = np.empty((len(cols), cols[0].shape[0]))
-    for i, col in enumerate(cols):
-        out[i] = col
-    return out.T
-
-
-def _scalar_and_vector(s, factor, v):
-    """The quaternions ``[s, factor * v]`` for (n,) arrays ``s``, ``factor`` and (n, 3) ``v``,
-    written component-major like :func:`_columns`."""
-    q = np.empty((4, s.shape[0]))
-    q[0] = s
-    np.multiply(factor, v.T, out=q[1:])
-    return q.T
+# --- kernels (see slamcourse._blocks): quaternions entry by entry, [w, x, y, z] --------------
 
 
 def _conjugate(q):
-    """:math:`q^* = [s, -v]` of arrays (..., 4); a zero of ``v`` stays 0 (not -0)."""
-    return q * _CONJUGATE + 0.0
+    """:math:`q^* = [s, -v]`; a zero stays 0 (not -0)."""
+    w, x, y, z = q
+    return [w + 0.0, 0.0 - x, 0.0 - y, 0.0 - z]
 
 
-def _dot(a, b):
-    """Row-wise dot product of (n, 3) arrays: :math:`a^T b`."""
-    return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
+def _inverse_rows(q, norm2):
+    """Kernel: :math:`q^{-1} = q^* / |q|^2`, with ``norm2`` = :math:`|q|^2`."""
+    return [c / norm2 for c in _conjugate(q)]
 
 
 def _cross(a, b):
-    """Row-wise cross product of (n, 3) arrays: :math:`a \\times b`."""
-    ax, ay, az = a.T
-    bx, by, bz = b.T
-    return _columns(ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx)
+    """The cross product :math:`a \\times b` of 3-vectors."""
+    ax, ay, az = a
+    bx, by, bz = b
+    return [ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx]
 
 
 def _squared_norm(q):
-    """Row-wise :math:`|q|^2 = w^2 + x^2 + y^2 + z^2` of (n, 4) arrays."""
-    w, x, y, z = q.T
+    """:math:`|q|^2 = w^2 + x^2 + y^2 + z^2`."""
+    w, x, y, z = q
     return w * w + x * x + y * y + z * z
 
 
 def _first_component_positive(q):
-    """Of ``q`` and ``-q`` (the same rotation), per row (n, 4), the one whose first non-zero
+    """Of ``q`` and ``-q`` (the same rotation), row by row, the one whose first non-zero
     component is positive: the one with ``w > 0``, and when ``w = 0`` (an angle of exactly pi)
     the one whose axis has its first non-zero component positive."""
-    w, x, y, z = q.T
+    w, x, y, z = q
     first = w
-    if not w.all():  # some w = 0 exactly: those rows are decided by their axis
-        first = np.where(w != 0.0, w, np.where(x != 0.0, x, np.where(y != 0.0, y, z)))
-    return np.copysign(1.0, first)[:, None] * q + 0.0  # + 0.0: a flipped 0 is 0, not -0
+    if not all_true(w != 0.0):  # some w = 0 exactly: those rows are decided by their axis
+        first = where(w != 0.0, w, where(x != 0.0, x, where(y != 0.0, y, z)))
+    sign = copysign(1.0, first)
+    return [sign * c + 0.0 for c in q]  # + 0.0: a flipped 0 is 0, not -0
 
 
 def _product_rows(qa, qb):
     r"""Kernel: the Hamilton product :math:`[s_a s_b - v_a^T v_b,\; s_a v_b + s_b v_a +
     v_a \times v_b]`."""
-    sa, va = qa[:, :1], qa[:, 1:]
-    sb, vb = qb[:, :1], qb[:, 1:]
-    out = np.empty(qa.shape)
-    out[:, 0] = sa[:, 0] * sb[:, 0] - _dot(va, vb)
-    out[:, 1:] = sa * vb + sb * va + _cross(va, vb)
-    return out
+    sa, va = qa[0], qa[1:]
+    sb, vb = qb[0], qb[1:]
+    cross = _cross(va, vb)
+    vector = [sa * b + sb * a + c for a, b, c in zip(va, vb, cross, strict=True)]
+    return [sa * sb - _dot(va, vb), *vector]
 
 
-def _rotate_rows(q, norm2, p):
+def _rotate_rows(q, p):
     r"""Kernel: :math:`p' = p + \tfrac{2}{|q|^2} \left(w\, (v \times p) + v \times (v \times p)
-    \right)`, which equals the vector part of :math:`q [0, p] q^{-1}`; ``norm2`` is
-    :math:`|q|^2`."""
-    w, v = q[:, :1], q[:, 1:]
-    s = 2.0 / norm2
+    \right)`, which equals the vector part of :math:`q [0, p] q^{-1}`, and :math:`|q|^2` (for
+    the caller's check)."""
+    w, v = q[0], q[1:]
+    norm2 = _squared_norm(q)
+    s = 2.0 * reciprocal(norm2)  # = 2 / |q|^2 (exactly: doubling is exact)
     t = _cross(v, p)
-    return p + s[:, None] * (w * t + _cross(v, t))
+    u = _cross(v, t)
+    return [pi + s * (w * ti + ui) for pi, ti, ui in zip(p, t, u, strict=True)], norm2
 
 
 def _quat_to_matrix_rows(q):
@@ -182,54 +166,55 @@ def _quat_to_matrix_rows(q):
     rounding of :math:`|q|^2` then scales the whole matrix alike instead of only its part
     away from ``I``, and ``R`` stays orthogonal to 1e-15 at every angle.
     """
-    w, x, y, z = q.T
+    w, x, y, z = q
     ww, xx, yy, zz = w * w, x * x, y * y, z * z
     a, b, c, d = ww + xx, yy + zz, ww - xx, yy - zz
     norm2 = a + b
-    inv = 1.0 / norm2
+    inv = reciprocal(norm2)  # a zero quaternion is refused by the caller afterwards
     t = inv + inv  # 2 / |q|^2
     xt, yt, zt = x * t, y * t, z * t
     xy, xz, yz = x * yt, x * zt, y * zt  # 2 xy / |q|^2, ...
     wx, wy, wz = w * xt, w * yt, w * zt
-    R = np.empty((3, 3, q.shape[0]))  # entry-major, like _columns
-    R[0, 0], R[0, 1], R[0, 2] = (a - b) * inv, xy - wz, xz + wy
-    R[1, 0], R[1, 1], R[1, 2] = xy + wz, (c + d) * inv, yz - wx
-    R[2, 0], R[2, 1], R[2, 2] = xz - wy, yz + wx, (c - d) * inv
-    return R.transpose(2, 0, 1), norm2
+    R = [
+        [(a - b) * inv, xy - wz, xz + wy],
+        [xy + wz, (c + d) * inv, yz - wx],
+        [xz - wy, yz + wx, (c - d) * inv],
+    ]
+    return R, norm2
 
 
 def _norm3(v):
-    r"""Row-wise :math:`|v| = \sqrt{v^T v}` of (n, 3) arrays, also for vectors whose squares
-    underflow or overflow (a rotation by 1e-300 rad keeps its angle and axis).
+    r""":math:`|v| = \sqrt{v^T v}` of 3-vectors, also for vectors whose squares underflow or
+    overflow (a rotation by 1e-300 rad keeps its angle and axis).
 
-    Only in that rare case is ``v`` first divided by its largest component.
+    Only in that rare case is ``v`` first divided by its largest component (row by row, so a
+    row's result does not depend on the other rows of its block).
     """
-    norm = np.sqrt(_dot(v, v))  # an overflow gives inf, caught by the test below
-    if ((norm >= MIN_NORM) & (norm <= MAX_NORM)).all():
+    norm = sqrt(_dot(v, v))  # an overflow gives inf, caught by the test below
+    in_range = (norm >= MIN_NORM) & (norm <= MAX_NORM)
+    if all_true(in_range):
         return norm
-    largest = np.maximum(np.maximum(np.abs(v[:, 0]), np.abs(v[:, 1])), np.abs(v[:, 2]))
-    u = v / np.where(largest > 0.0, largest, 1.0)[:, None]
-    return largest * np.sqrt(_dot(u, u))
+    return where(in_range, norm, _unit_and_norm(v)[1])
 
 
 def _quat_to_axis_angle_rows(q):
     r"""Kernel: unit axis and angle in [0, pi]: :math:`\theta = 2 \operatorname{atan2}(|v|, w)`
     after flipping to ``w >= 0``, :math:`n = v / |v|` (``DEFAULT_AXIS`` when ``v = 0``)."""
     q = _first_component_positive(q)
-    v = q[:, 1:]
+    v = q[1:]
     norm_v = _norm3(v)
-    angle = 2.0 * np.arctan2(norm_v, q[:, 0])
+    angle = 2.0 * arctan2(norm_v, q[0])
     has_axis = norm_v > 0.0
-    if has_axis.all():
-        return v / norm_v[:, None], angle
-    axis = np.where(has_axis[:, None], v / np.where(has_axis, norm_v, 1.0)[:, None], DEFAULT_AXIS)
-    return axis, angle
+    if all_true(has_axis):
+        return [c / norm_v for c in v], angle
+    divisor = where(has_axis, norm_v, 1.0)
+    return [where(has_axis, c / divisor, d) for c, d in zip(v, _DEFAULT_AXIS, strict=True)], angle
 
 
 def _quat_to_rotvec_rows(q):
     r"""Kernel: :math:`\theta n` from :func:`_quat_to_axis_angle_rows` (0 at θ = 0)."""
     axis, angle = _quat_to_axis_angle_rows(q)
-    return angle[:, None] * axis
+    return [angle * c for c in axis]
 
 
 def _rotvec_to_quat_rows(v):
@@ -237,11 +222,11 @@ def _rotvec_to_quat_rows(v):
     :math:`\theta = |v|`, and the Taylor series :math:`\frac{1}{2} - \frac{\theta^2}{48}` below
     ``TAYLOR_THRESHOLD``."""
     theta2 = _dot(v, v)
-    theta = np.sqrt(theta2)
+    theta = sqrt(theta2)
     half = 0.5 * theta
     small = theta < TAYLOR_THRESHOLD
-    ratio = np.where(small, 0.5 - theta2 / 48.0, np.sin(half) / np.where(small, 1.0, theta))
-    return _scalar_and_vector(np.cos(half), ratio, v)
+    ratio = where(small, 0.5 - theta2 / 48.0, sin(half) / where(small, 1.0, theta))
+    return [cos(half), *(ratio * c for c in v)]
 
 
 def _axis_angle_to_quat_rows(axis, angle):
@@ -249,15 +234,15 @@ def _axis_angle_to_quat_rows(axis, angle):
     that ``n = a / |a|`` (a zero axis, allowed with the angle 0, gives ``[1, 0, 0, 0]``)."""
     norm = _norm3(axis)
     half = 0.5 * angle
-    factor = np.sin(half) / np.where(norm > 0.0, norm, 1.0)
-    return _scalar_and_vector(np.cos(half), factor, axis)
+    factor = sin(half) / where(norm > 0.0, norm, 1.0)
+    return [cos(half), *(factor * c for c in axis)]
 
 
 def _matrix_to_quat_rows(R):
-    r"""Kernel: the quaternion of rotation matrices, from the row of :math:`4 q q^T` with the
-    largest diagonal entry (Shepperd's method).
+    r"""Kernel: the quaternion of rotation matrices, from the row of :math:`K = 4 q q^T` with
+    the largest diagonal entry (Shepperd's method).
 
-    Every entry of :math:`K = 4 q q^T` is linear in ``R``:
+    Every entry of :math:`K` is linear in ``R``:
 
     .. math::
         K = \begin{bmatrix}
@@ -272,38 +257,37 @@ def _matrix_to_quat_rows(R):
     its norm gives the unit ``q`` with no cancellation, also when :math:`w \approx 0`, where the
     textbook formula (divide by :math:`4w`) fails.
     """
-    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R.transpose(1, 2, 0)
-    K = np.empty((4, 4, R.shape[0]))  # entry-major, like _columns
-    K[0, 0] = 1.0 + r00 + r11 + r22
-    K[1, 1] = 1.0 + r00 - r11 - r22
-    K[2, 2] = 1.0 - r00 + r11 - r22
-    K[3, 3] = 1.0 - r00 - r11 + r22
-    K[0, 1] = K[1, 0] = r21 - r12
-    K[0, 2] = K[2, 0] = r02 - r20
-    K[0, 3] = K[3, 0] = r10 - r01
-    K[1, 2] = K[2, 1] = r01 + r10
-    K[1, 3] = K[3, 1] = r02 + r20
-    K[2, 3] = K[3, 2] = r12 + r21
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R
+    ww = 1.0 + r00 + r11 + r22  # 4 w^2
+    xx = 1.0 + r00 - r11 - r22
+    yy = 1.0 - r00 + r11 - r22
+    zz = 1.0 - r00 - r11 + r22
+    wx, wy, wz = r21 - r12, r02 - r20, r10 - r01  # 4 wx, 4 wy, 4 wz
+    xy, xz, yz = r01 + r10, r02 + r20, r12 + r21  # 4 xy, 4 xz, 4 yz
+    K = [[ww, wx, wy, wz], [wx, xx, xy, xz], [wy, xy, yy, yz], [wz, xz, yz, zz]]
     # the row with the largest diagonal entry: the larger of (w, x) against the larger of (y, z)
-    ww, xx, yy, zz = K[0, 0], K[1, 1], K[2, 2], K[3, 3]
-    row_wx = np.where(ww >= xx, K[0], K[1])
-    row_yz = np.where(yy >= zz, K[2], K[3])
-    row = np.where(np.maximum(ww, xx) >= np.maximum(yy, zz), row_wx, row_yz).T
-    return _first_component_positive(row) / np.sqrt(_squared_norm(row))[:, None]
+    w_or_x, y_or_z = ww >= xx, yy >= zz
+    from_wx = maximum(ww, xx) >= maximum(yy, zz)
+    row = [
+        where(from_wx, where(w_or_x, kw, kx), where(y_or_z, ky, kz))
+        for kw, kx, ky, kz in zip(*K, strict=True)
+    ]
+    norm = sqrt(_squared_norm(row))
+    return [c / norm for c in _first_component_positive(row)]
 
 
 def _euler_zyx_to_quat_rows(yaw, pitch, roll):
     r"""Kernel: :math:`q_z(\psi)\, q_y(\theta)\, q_x(\phi)` written out (see
     :func:`euler_zyx_to_quat`)."""
-    cy, sy = np.cos(0.5 * yaw), np.sin(0.5 * yaw)
-    cp, sp = np.cos(0.5 * pitch), np.sin(0.5 * pitch)
-    cr, sr = np.cos(0.5 * roll), np.sin(0.5 * roll)
-    return _columns(
+    cy, sy = cos(0.5 * yaw), sin(0.5 * yaw)
+    cp, sp = cos(0.5 * pitch), sin(0.5 * pitch)
+    cr, sr = cos(0.5 * roll), sin(0.5 * roll)
+    return [
         cy * cp * cr + sy * sp * sr,
         cy * cp * sr - sy * sp * cr,
         cy * sp * cr + sy * cp * sr,
         sy * cp * cr - cy * sp * sr,
-    )
+    ]
 
 
 def _quat_to_euler_zyx_rows(q, lock_tol):
@@ -321,9 +305,10 @@ def _slerp_rows(q0, q1, t):
     its angle in [0, pi], so the path is the shorter arc; scaling it by ``t`` and mapping it back
     with :func:`rotvec_to_quat`'s kernel is accurate when ``q0`` and ``q1`` are close.
     """
-    q0 = q0 / np.sqrt(_squared_norm(q0))[:, None]
+    norm0 = sqrt(_squared_norm(q0))
+    q0 = [c / norm0 for c in q0]
     relative = _product_rows(_conjugate(q0), q1)
-    step = _rotvec_to_quat_rows(t[:, None] * _quat_to_rotvec_rows(relative))
+    step = _rotvec_to_quat_rows([t * c for c in _quat_to_rotvec_rows(relative)])
     return _product_rows(q0, step)
 
 
@@ -374,7 +359,7 @@ def quat_conjugate(q):
     ValueError
         If ``q`` does not have shape (..., 4) or is not finite.
     """
-    return _conjugate(as_array(q, "q", (4,)))
+    return blockwise(_conjugate, [(as_array(q, "q", (4,)), 1)], (4,))
 
 
 def quat_norm(q):
@@ -442,7 +427,7 @@ def quat_inverse(q):
         which has no inverse.
     """
     q, n2 = _as_quat(q, "q")
-    return _conjugate(q) / n2[..., None]
+    return blockwise(_inverse_rows, [(q, 1), (n2, 0)], (4,))
 
 
 def quat_rotate(q, p):
@@ -475,9 +460,10 @@ def quat_rotate(q, p):
     ValueError
         On wrong shapes, non-finite values or a zero quaternion.
     """
-    q, norm2 = _as_quat(q, "q")
-    p = as_array(p, "p", (3,))
-    return blockwise(_rotate_rows, [(q, 1), (norm2, 0), (p, 1)], (3,))
+    q, p = as_array(q, "q", (4,)), as_array(p, "p", (3,))
+    moved, norm2 = blockwise(_rotate_rows, [(q, 1), (p, 1)], [(3,), ()])
+    _check_norms(q, norm2, "q")
+    return moved
 
 
 # --- conversions -----------------------------------------------------------------------------
@@ -511,8 +497,7 @@ def axis_angle_to_quat(axis, angle):
         On wrong shapes, non-finite values, or a zero axis with a non-zero angle.
     """
     axis, angle = as_axis_angle(axis, angle)
-    with np.errstate(over="ignore"):  # an axis whose squares overflow is rescaled by _norm3
-        return blockwise(_axis_angle_to_quat_rows, [(axis, 1), (angle, 0)], (4,))
+    return blockwise(_axis_angle_to_quat_rows, [(axis, 1), (angle, 0)], (4,))
 
 
 def quat_to_axis_angle(q):
@@ -649,8 +634,7 @@ def quat_to_matrix(q):
         On a wrong shape, non-finite values or a zero quaternion.
     """
     q = as_array(q, "q", (4,))
-    with _norms_checked_after():
-        R, norm2 = blockwise(_quat_to_matrix_rows, [(q, 1)], [(3, 3), ()])
+    R, norm2 = blockwise(_quat_to_matrix_rows, [(q, 1)], [(3, 3), ()])
     _check_norms(q, norm2, "q")
     return R
 
@@ -767,8 +751,7 @@ def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
     """
     q = as_array(q, "q", (4,))
     kernel = partial(_quat_to_euler_zyx_rows, lock_tol=check_positive(lock_tol, "lock_tol"))
-    with _norms_checked_after():
-        yaw, pitch, roll, locked, norm2 = blockwise(kernel, [(q, 1)], [(), (), (), (), ()])
+    yaw, pitch, roll, locked, norm2 = blockwise(kernel, [(q, 1)], [(), (), (), (), ()])
     _check_norms(q, norm2, "q")
     warn_gimbal_lock(locked, "quaternions", lock_tol)
     return yaw, pitch, roll

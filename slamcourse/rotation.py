@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._blocks import blockwise
+from ._blocks import all_true, blockwise, sqrt
 from ._validation import as_array, check_positive
 
 #: Default largest accepted :math:`\lVert R^T R - I \rVert_F`. A matrix built in float64 is
@@ -92,21 +92,21 @@ def rotz(a):
 
 
 def _dot(a, b):
-    """Row-wise dot product of two batches of 3-vectors given as column triples ``(x, y, z)``."""
+    """The dot product :math:`a^T b` of 3-vectors given entry by entry, ``(x, y, z)``."""
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 def _orthogonality_and_det_rows(R):
-    r"""Kernel: :math:`\lVert R^T R - I \rVert_F` and :math:`\det R` of each row of ``R`` (n, 3, 3).
+    r"""Kernel: :math:`\lVert R^T R - I \rVert_F` and :math:`\det R` of the matrices ``R[i][j]``.
 
     With columns :math:`c_0, c_1, c_2` the Gram matrix :math:`R^T R` has entries
     :math:`c_i \cdot c_j`; the determinant is the triple product :math:`c_0 \cdot (c_1 \times c_2)`.
     """
-    c0, c1, c2 = ((R[:, 0, j], R[:, 1, j], R[:, 2, j]) for j in range(3))
+    c0, c1, c2 = ((R[0][j], R[1][j], R[2][j]) for j in range(3))
     e00, e11, e22 = _dot(c0, c0) - 1.0, _dot(c1, c1) - 1.0, _dot(c2, c2) - 1.0
     e01, e02, e12 = _dot(c0, c1), _dot(c0, c2), _dot(c1, c2)
     off_diagonal = e01 * e01 + e02 * e02 + e12 * e12
-    residual = np.sqrt(e00 * e00 + e11 * e11 + e22 * e22 + 2.0 * off_diagonal)
+    residual = sqrt(e00 * e00 + e11 * e11 + e22 * e22 + 2.0 * off_diagonal)
     cross = (
         c1[1] * c2[2] - c1[2] * c2[1],
         c1[2] * c2[0] - c1[0] * c2[2],
@@ -123,7 +123,7 @@ def _index_text(batch_index: tuple[int, ...]) -> str:
 def _rotation_failure(R: np.ndarray, tol: float) -> str | None:
     """The reason the worst matrix of ``R`` is not a rotation within ``tol``, or None if all are."""
     residual, det = blockwise(_orthogonality_and_det_rows, [(R, 2)], [(), ()])
-    if np.all(residual <= tol) and np.all(det > 0):  # the common case, checked in two passes
+    if all_true(residual <= tol) and all_true(det > 0):  # the common case, in two passes
         return None
     residual, det = np.asarray(residual), np.asarray(det)
     worst = np.unravel_index(np.argmax(residual), residual.shape)

@@ -26,8 +26,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._blocks import blockwise
-from ._validation import as_array
+from ._blocks import arctan2, blockwise, copysign, cos, maximum, sin, sqrt, where
+from ._validation import as_array, largest_magnitude
 from .rotation import ROTATION_TOL, _dot, as_rotation_matrix
 
 #: Below this half angle θ/2 (radians) ``sin(θ/2) / (θ/2)`` is taken from its Taylor series
@@ -45,19 +45,15 @@ SYMMETRIC_PART_COS = -0.5
 
 #: The axis returned for the angle 0, where every axis describes the identity.
 DEFAULT_AXIS = np.array([1.0, 0.0, 0.0])
+_DEFAULT_AXIS = tuple(DEFAULT_AXIS.tolist())  # entry by entry, for the kernels
 
-# The kernels work on columns: a batch of 3-vectors is a tuple (x, y, z) of (n,) arrays, so that
-# every step is one contiguous element-wise operation.
-
-
-def _columns(a):
-    """The three columns of rows ``a`` (n, 3)."""
-    return a[:, 0], a[:, 1], a[:, 2]
+# The kernels (see slamcourse._blocks) take and return vectors entry by entry, ``(x, y, z)``,
+# and matrices as ``R[i][j]``; each entry is a column of rows (an array, or a float for one row).
 
 
 def _half_angle_to_matrix_rows(w, u):
-    r"""Kernel core: Rodrigues' formula from :math:`w = \cos(\theta/2)` and the column triple
-    :math:`u = \sin(\theta/2)\, n`, normalised by :math:`w^2 + |u|^2`:
+    r"""Kernel core: Rodrigues' formula from :math:`w = \cos(\theta/2)` and
+    :math:`u = \sin(\theta/2)\, n` (entry by entry), normalised by :math:`w^2 + |u|^2`:
 
     .. math:: R = \big((w^2 - |u|^2)\, I + 2\, u u^T + 2 w\, u^\wedge\big) / (w^2 + |u|^2).
 
@@ -69,55 +65,54 @@ def _half_angle_to_matrix_rows(w, u):
     x, y, z = u
     ww, xx, yy, zz = w * w, x * x, y * y, z * z
     k = 2.0 / (ww + xx + yy + zz)
-    R = np.empty((3, 3, len(w)))  # entry by entry, each a contiguous row of n values
-    for i, (ui2, others) in enumerate([(xx, yy + zz), (yy, xx + zz), (zz, xx + yy)]):
+
+    def diagonal(ui2, others):
         near, far = k * (ww + ui2), k * others
-        R[i, i] = np.where(near < far, near - 1.0, 1.0 - far)
+        return where(near < far, near - 1.0, 1.0 - far)
+
     kx, ky, kz = k * x, k * y, k * z
-    # each pair (i, j), (j, i): the symmetric part k u_i u_j and the skew part k w u_l
-    sym, skew = kx * y, kz * w
-    R[0, 1], R[1, 0] = sym - skew, sym + skew
-    sym, skew = kx * z, ky * w
-    R[0, 2], R[2, 0] = sym + skew, sym - skew
-    sym, skew = ky * z, kx * w
-    R[1, 2], R[2, 1] = sym - skew, sym + skew
-    return np.moveaxis(R, 2, 0)  # a (n, 3, 3) view; blockwise copies it into place
+    xy, xz, yz = kx * y, kx * z, ky * z  # the symmetric part k u_i u_j
+    wx, wy, wz = kx * w, ky * w, kz * w  # the skew part k w u_l
+    return [
+        [diagonal(xx, yy + zz), xy - wz, xz + wy],
+        [xy + wz, diagonal(yy, xx + zz), yz - wx],
+        [xz - wy, yz + wx, diagonal(zz, xx + yy)],
+    ]
 
 
 def _half_angle_of_rotvec(v):
     r""":math:`w = \cos(\theta/2)` and :math:`u = \sin(\theta/2)\, n = \tfrac{1}{2} \sigma v` of
-    rotation vectors ``v`` (n, 3), with :math:`\sigma = \sin(\theta/2) / (\theta/2)` (its Taylor
+    rotation vectors ``v``, with :math:`\sigma = \sin(\theta/2) / (\theta/2)` (its Taylor
     series below ``TAYLOR_THRESHOLD``), so no axis is needed."""
-    v = _columns(v)
-    h = 0.5 * np.sqrt(_dot(v, v))
+    h = 0.5 * sqrt(_dot(v, v))
     small = h < TAYLOR_THRESHOLD
-    half_sigma = 0.5 * np.where(small, 1.0 - h * h / 6.0, np.sin(h) / np.where(small, 1.0, h))
-    return np.cos(h), tuple(half_sigma * c for c in v)
+    half_sigma = 0.5 * where(small, 1.0 - h * h / 6.0, sin(h) / where(small, 1.0, h))
+    return cos(h), [half_sigma * c for c in v]
 
 
 def _rotvec_to_matrix_rows(v):
-    """Kernel: Rodrigues' formula of rotation vectors ``v`` (n, 3), in the half angle."""
+    """Kernel: Rodrigues' formula of rotation vectors ``v``, in the half angle."""
     return _half_angle_to_matrix_rows(*_half_angle_of_rotvec(v))
 
 
 def _unit_and_norm(x):
-    """A column triple ``x`` as unit vectors and their lengths; a zero vector gives (0, 0).
+    """The vectors ``x`` as unit vectors and their lengths; a zero vector gives (0, 0).
 
     Each vector is first divided by its largest component, so that the squares in the norm
     neither overflow nor underflow, however long or short the vector.
     """
-    largest = np.maximum(np.maximum(np.abs(x[0]), np.abs(x[1])), np.abs(x[2]))
-    u = tuple(c / np.where(largest == 0.0, 1.0, largest) for c in x)
-    length = np.sqrt(_dot(u, u))
-    unit = tuple(c / np.maximum(length, 1.0) for c in u)  # length >= 1 unless u = 0
+    largest = maximum(maximum(abs(x[0]), abs(x[1])), abs(x[2]))
+    u = [c / where(largest == 0.0, 1.0, largest) for c in x]
+    length = sqrt(_dot(u, u))
+    unit = [c / maximum(length, 1.0) for c in u]  # length >= 1 unless u = 0
     return unit, largest * length
 
 
 def _axis_angle_to_matrix_rows(axis, angle):
     """Kernel: Rodrigues' formula with the axis normalised (a zero axis gives the identity)."""
-    n, _ = _unit_and_norm(_columns(axis))
-    sin_h = np.sin(0.5 * angle)
-    return _half_angle_to_matrix_rows(np.cos(0.5 * angle), tuple(sin_h * c for c in n))
+    n, _ = _unit_and_norm(axis)
+    sin_h = sin(0.5 * angle)
+    return _half_angle_to_matrix_rows(cos(0.5 * angle), [sin_h * c for c in n])
 
 
 def _axis_from_symmetric_part(R, cos_t, w):
@@ -128,59 +123,53 @@ def _axis_from_symmetric_part(R, cos_t, w):
     ``w`` is exactly zero (θ = pi exactly, ``R`` symmetric) the first non-zero component of
     ``n`` is made positive. Returns zeros where ``S = 0`` (far from pi, not used there).
     """
-    d0, d1, d2 = R[:, 0, 0] - cos_t, R[:, 1, 1] - cos_t, R[:, 2, 2] - cos_t
-    s01 = 0.5 * (R[:, 0, 1] + R[:, 1, 0])
-    s02 = 0.5 * (R[:, 0, 2] + R[:, 2, 0])
-    s12 = 0.5 * (R[:, 1, 2] + R[:, 2, 1])
+    d0, d1, d2 = R[0][0] - cos_t, R[1][1] - cos_t, R[2][2] - cos_t
+    s01 = 0.5 * (R[0][1] + R[1][0])
+    s02 = 0.5 * (R[0][2] + R[2][0])
+    s12 = 0.5 * (R[1][2] + R[2][1])
     pivot0 = (d0 >= d1) & (d0 >= d2)
-    pivot1 = ~pivot0 & (d1 >= d2)
-    col = (
-        np.where(pivot0, d0, np.where(pivot1, s01, s02)),
-        np.where(pivot0, s01, np.where(pivot1, d1, s12)),
-        np.where(pivot0, s02, np.where(pivot1, s12, d2)),
-    )
+    pivot1 = d1 >= d2  # (where not pivot0)
+    col = [
+        where(pivot0, d0, where(pivot1, s01, s02)),
+        where(pivot0, s01, where(pivot1, d1, s12)),
+        where(pivot0, s02, where(pivot1, s12, d2)),
+    ]
     toward_w = _dot(col, w)
-    first_nonzero = np.where(col[0] != 0.0, col[0], np.where(col[1] != 0.0, col[1], col[2]))
-    sign = np.copysign(1.0, np.where(toward_w != 0.0, toward_w, first_nonzero))
-    length = np.sqrt(_dot(col, col))
-    scale = sign / np.where(length > 0.0, length, 1.0)
-    return tuple(c * scale for c in col)
+    first_nonzero = where(col[0] != 0.0, col[0], where(col[1] != 0.0, col[1], col[2]))
+    sign = copysign(1.0, where(toward_w != 0.0, toward_w, first_nonzero))
+    length = sqrt(_dot(col, col))
+    scale = sign / where(length > 0.0, length, 1.0)
+    return [c * scale for c in col]
 
 
-def _matrix_to_axis_angle_columns(R):
-    r"""Unit axis (column triple) and angle in [0, pi] of rotation matrices ``R`` (n, 3, 3).
+def _matrix_to_axis_angle_rows(R):
+    r"""Kernel: unit axis and angle in [0, pi] of rotation matrices ``R``.
 
     :math:`\theta = \operatorname{atan2}(\lVert w \rVert, \operatorname{tr} R - 1)` with
     :math:`w = (R - R^T)^\vee = 2\sin\theta\, n`, accurate to rounding at every angle; the axis
     is :math:`w / \lVert w \rVert` for :math:`\cos\theta \ge -1/2` and the symmetric part's
     beyond.
     """
-    w = (R[:, 2, 1] - R[:, 1, 2], R[:, 0, 2] - R[:, 2, 0], R[:, 1, 0] - R[:, 0, 1])
+    w = [R[2][1] - R[1][2], R[0][2] - R[2][0], R[1][0] - R[0][1]]
     n, two_sin = _unit_and_norm(w)
-    two_cos = R[:, 0, 0] + R[:, 1, 1] + R[:, 2, 2] - 1.0
-    angle = np.arctan2(two_sin, two_cos)
-    from_skew = tuple(np.where(two_sin > 0.0, c, d) for c, d in zip(n, DEFAULT_AXIS, strict=True))
+    two_cos = R[0][0] + R[1][1] + R[2][2] - 1.0
+    angle = arctan2(two_sin, two_cos)
+    from_skew = [where(two_sin > 0.0, c, d) for c, d in zip(n, _DEFAULT_AXIS, strict=True)]
     near_pi = two_cos < 2.0 * SYMMETRIC_PART_COS
     from_sym = _axis_from_symmetric_part(R, 0.5 * two_cos, w)
-    return tuple(np.where(near_pi, a, b) for a, b in zip(from_sym, from_skew, strict=True)), angle
-
-
-def _matrix_to_axis_angle_rows(R):
-    """Kernel: (axis (n, 3), angle (n,)) of rotation matrices ``R`` (n, 3, 3)."""
-    axis, angle = _matrix_to_axis_angle_columns(R)
-    return np.array(axis).T, angle
+    return [where(near_pi, a, b) for a, b in zip(from_sym, from_skew, strict=True)], angle
 
 
 def _matrix_to_rotvec_rows(R):
-    """Kernel: the rotation vector ``θ n`` (n, 3) of rotation matrices ``R`` (n, 3, 3)."""
-    axis, angle = _matrix_to_axis_angle_columns(R)
-    return np.array([c * angle for c in axis]).T
+    """Kernel: the rotation vector ``θ n`` of rotation matrices ``R``."""
+    axis, angle = _matrix_to_axis_angle_rows(R)
+    return [c * angle for c in axis]
 
 
 def as_rotvec(v, name: str = "v") -> np.ndarray:
     """``v`` as float64 rotation vectors (..., 3), refused beyond ``MAX_ROTVEC_NORM``."""
     v = as_array(v, name, (3,))
-    largest = max(v.max(initial=0.0), -v.min(initial=0.0))
+    largest = largest_magnitude(v)
     if largest > MAX_ROTVEC_NORM:
         raise ValueError(
             f"{name}: expected components below {MAX_ROTVEC_NORM:g} rad, got {largest:g}"
@@ -196,10 +185,10 @@ def as_axis_angle(axis, angle) -> tuple[np.ndarray, np.ndarray]:
     bad = zero_axis & (angle != 0.0)
     if np.any(bad):
         index = tuple(int(i) for i in np.argwhere(bad)[0])
-        where = f" (first at index {index})" if index else ""
+        at = f" (first at index {index})" if index else ""
         raise ValueError(
             f"axis: expected a non-zero axis for a non-zero angle, got a zero axis with angle "
-            f"{np.broadcast_to(angle, bad.shape)[index]:g}{where}"
+            f"{np.broadcast_to(angle, bad.shape)[index]:g}{at}"
         )
     return axis, angle
 

@@ -37,13 +37,10 @@ def as_transform(T, name: str = "T", tol: float = ROTATION_TOL) -> np.ndarray:
 
 
 def _transform_points_rows(T, p):
-    """Kernel: :math:`p'_i = R_{i0} p_0 + R_{i1} p_1 + R_{i2} p_2 + t_i` for rows ``T`` (n, 4, 4)
-    and ``p`` (n, 3)."""
-    x, y, z = p[:, 0], p[:, 1], p[:, 2]
-    moved = np.empty((3, len(x)))
-    for i in range(3):
-        moved[i] = T[:, i, 0] * x + T[:, i, 1] * y + T[:, i, 2] * z + T[:, i, 3]
-    return moved.T
+    """Kernel: :math:`p'_i = R_{i0} p_0 + R_{i1} p_1 + R_{i2} p_2 + t_i` for transforms
+    ``T[i][j]`` and points ``p = (x, y, z)``."""
+    x, y, z = p
+    return [T[i][0] * x + T[i][1] * y + T[i][2] * z + T[i][3] for i in range(3)]
 
 
 def make_transform(R, t, tol: float = ROTATION_TOL):

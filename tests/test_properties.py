@@ -796,6 +796,52 @@ def test_batch_equals_per_item(name, block_rows, monkeypatch):
         np.testing.assert_allclose(s.reshape(b.shape), b, rtol=BATCH_RTOL, atol=BATCH_RTOL)
 
 
+# One item runs its kernel on Python floats, a batch runs it on numpy blocks (slamcourse._blocks):
+# the same formula, which must give the same bits, edge cases included.
+_one_matrix = st.one_of(
+    unit_quats.map(lambda q: scipy_rotations(q).as_matrix()),
+    eulers.map(lambda e: Rotation.from_euler("ZYX", e).as_matrix()),  # also at gimbal lock
+)
+_one_transform = st.tuples(_one_matrix, points).map(lambda a: sc.make_transform(*a))
+ONE_ROW_CASES = {
+    "is_rotation_matrix": (sc.is_rotation_matrix, st.tuples(_one_matrix)),
+    "rotvec_to_matrix": (sc.rotvec_to_matrix, st.tuples(rotvecs)),
+    "matrix_to_rotvec": (sc.matrix_to_rotvec, st.tuples(_one_matrix)),
+    "axis_angle_to_matrix": (sc.axis_angle_to_matrix, st.tuples(unit_axes, angles)),
+    "matrix_to_axis_angle": (sc.matrix_to_axis_angle, st.tuples(_one_matrix)),
+    "euler_zyx_to_matrix": (sc.euler_zyx_to_matrix, eulers),
+    "matrix_to_euler_zyx": (sc.matrix_to_euler_zyx, st.tuples(_one_matrix)),
+    "quat_multiply": (sc.quat_multiply, st.tuples(any_quats, any_quats)),
+    "quat_conjugate": (sc.quat_conjugate, st.tuples(any_quats)),
+    "quat_inverse": (sc.quat_inverse, st.tuples(any_quats)),
+    "quat_rotate": (sc.quat_rotate, st.tuples(any_quats, points)),
+    "axis_angle_to_quat": (sc.axis_angle_to_quat, st.tuples(unit_axes, angles)),
+    "quat_to_axis_angle": (sc.quat_to_axis_angle, st.tuples(any_quats)),
+    "rotvec_to_quat": (sc.rotvec_to_quat, st.tuples(rotvecs)),
+    "quat_to_rotvec": (sc.quat_to_rotvec, st.tuples(any_quats)),
+    "quat_to_matrix": (sc.quat_to_matrix, st.tuples(any_quats)),
+    "matrix_to_quat": (sc.matrix_to_quat, st.tuples(_one_matrix)),
+    "euler_zyx_to_quat": (sc.euler_zyx_to_quat, eulers),
+    "quat_to_euler_zyx": (sc.quat_to_euler_zyx, st.tuples(any_quats)),
+    "quat_slerp": (sc.quat_slerp, st.tuples(any_quats, any_quats, st.floats(-1.0, 2.0))),
+    "transform_points": (sc.transform_points, st.tuples(_one_transform, points)),
+}
+
+
+@pytest.mark.parametrize("name", list(ONE_ROW_CASES))
+@given(data=st.data())
+def test_one_item_gives_the_bits_of_a_batch(name, data):
+    fn, one_row = ONE_ROW_CASES[name]
+    rows = data.draw(st.lists(one_row, min_size=2, max_size=6))
+    batch = _call(fn, [np.array(column) for column in zip(*rows, strict=True)])
+    for i, args in enumerate(rows):
+        item = _call(fn, [np.asarray(a) for a in args])
+        for b, one in zip(batch, item, strict=True):
+            assert b[i].shape == one.shape
+            np.testing.assert_array_equal(b[i], one, err_msg=f"{name}{args}")
+            np.testing.assert_array_equal(np.signbit(b[i]), np.signbit(one), err_msg=name)
+
+
 def test_broadcasting():
     q, p, R = _Q, _POINTS, _R
     got = sc.quat_multiply(q, q[3])

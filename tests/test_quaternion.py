@@ -18,6 +18,7 @@ import pytest
 import slamcourse as sc
 from slamcourse import quaternion as quat
 from slamcourse._blocks import BLOCK_ROWS
+from slamcourse.rotvec import DEFAULT_AXIS
 
 # no function may warn about overflow, underflow or 0/0 in its own arithmetic
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
@@ -244,7 +245,7 @@ def test_quat_to_axis_angle_by_hand():
 
 def test_quat_to_axis_angle_at_zero_and_pi():
     axis, angle = sc.quat_to_axis_angle([[1, 0, 0, 0], [-5, 0, 0, 0]])
-    np.testing.assert_array_equal(axis, [quat.DEFAULT_AXIS, quat.DEFAULT_AXIS])
+    np.testing.assert_array_equal(axis, [DEFAULT_AXIS, DEFAULT_AXIS])
     np.testing.assert_array_equal(angle, [0.0, 0.0])
     # w = 0: n and -n are one rotation; the axis gets its first non-zero component positive
     axis, angle = sc.quat_to_axis_angle([[0, 0, -3, 4], [-0.0, 0, 3, -4], [0, 1, 0, 0]])
