@@ -28,6 +28,7 @@ such warnings, and :func:`reciprocal` gives the same inf.
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable, Sequence
 
@@ -42,11 +43,21 @@ BLOCK_ROWS = 8192
 
 
 def where(condition, a, b):
-    """``a`` where ``condition`` holds, else ``b`` (``numpy.where``; for one row ``a if
-    condition else b``). Both are evaluated: guard a division by selecting a safe divisor."""
-    if isinstance(condition, np.ndarray):
-        return np.where(condition, a, b)
-    return a if condition else b
+    r"""``a`` where ``condition`` holds, else ``b``; for one row ``a if condition else b``.
+
+    Both are evaluated: guard a division by selecting a safe divisor. For arrays the float64
+    bits are selected with a mask, :math:`b \oplus ((a \oplus b) \wedge m)`, the same result
+    as ``numpy.where``, which branches on every element: with a condition that changes
+    unpredictably from row to row (which diagonal entry is the largest) half its branches are
+    mispredicted and it is about 3x slower; the mask costs the same for any condition.
+    """
+    if not isinstance(condition, np.ndarray):
+        return a if condition else b
+    mask = condition.astype(np.int64)
+    np.negative(mask, out=mask)  # all 64 bits set where the condition holds
+    a_bits = np.asarray(a, dtype=np.float64).view(np.int64)
+    b_bits = np.asarray(b, dtype=np.float64).view(np.int64)
+    return (b_bits ^ ((a_bits ^ b_bits) & mask)).view(np.float64)
 
 
 def all_true(condition) -> bool:
@@ -108,6 +119,11 @@ def _entry(nested, index: tuple[int, ...]):
     return nested
 
 
+def _rows_last(a: np.ndarray) -> np.ndarray:
+    """Rows ``a`` (n, ...) viewed with the row axis last: ``a[i][j]`` is one entry's column."""
+    return a.transpose(*range(1, a.ndim), 0)
+
+
 def _one_row(kernel, inputs, batch, outs_trailing, single):
     """Run ``kernel`` on the single item of every input, as Python floats."""
     items = [(a if a.ndim == k else a.reshape(a.shape[a.ndim - k :])).tolist() for a, k in inputs]
@@ -119,22 +135,27 @@ def _one_row(kernel, inputs, batch, outs_trailing, single):
     return tuple(outs)
 
 
+def _as_rows(a: np.ndarray, k: int, batch: tuple[int, ...], n: int) -> np.ndarray:
+    """Input ``a`` with ``k`` trailing axes, broadcast to ``batch`` and flattened to ``n`` rows."""
+    trailing = a.shape[a.ndim - k :]
+    if a.shape[: a.ndim - k] != batch:
+        a = np.broadcast_to(a, batch + trailing)
+    return a.reshape((n,) + trailing)
+
+
 def _blocks_of_rows(kernel, inputs, batch, outs_trailing, single):
     """Run ``kernel`` over ``BLOCK_ROWS`` rows at a time, writing into preallocated outputs."""
     n = math.prod(batch)
-    rows = [
-        np.broadcast_to(a, batch + a.shape[a.ndim - k :]).reshape((n,) + a.shape[a.ndim - k :])
-        for a, k in inputs
-    ]
+    rows = [_as_rows(a, k, batch, n) for a, k in inputs]
     outs = [np.empty((n,) + t) for t in outs_trailing]
-    entry_major = [np.moveaxis(o, 0, -1) for o in outs]  # out[..., i, j] as [i, j][rows]
+    entry_major = [_rows_last(o) for o in outs]  # out[rows, i, j] as [i, j][rows]
     with np.errstate(all="ignore"):  # rows the caller refuses afterwards may give inf or NaN
         for start in range(0, n, BLOCK_ROWS):
             stop = min(start + BLOCK_ROWS, n)
-            results = kernel(*(np.moveaxis(r[start:stop], 0, -1) for r in rows))
+            results = kernel(*(_rows_last(r[start:stop]) for r in rows))
             results = (results,) if single else results
             for out, result, t in zip(entry_major, results, outs_trailing, strict=True):
-                for index in np.ndindex(t):
+                for index in itertools.product(*map(range, t)):
                     out[index][start:stop] = _entry(result, index)
     return tuple(o.reshape(batch + t)[()] for o, t in zip(outs, outs_trailing, strict=True))
 
