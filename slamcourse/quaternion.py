@@ -44,7 +44,7 @@ from ._blocks import (
 from ._validation import as_array, check_positive
 from .euler import LOCK_TOL, _matrix_to_euler_zyx_rows, warn_gimbal_lock
 from .rotation import ROTATION_TOL, _dot, as_rotation_matrix
-from .rotvec import _DEFAULT_AXIS, _unit_and_norm, as_axis_angle, as_rotvec
+from .rotvec import _DEFAULT_AXIS, _half_angle_of_rotvec, _unit_and_norm, as_axis_angle, as_rotvec
 
 #: Smallest accepted quaternion norm, :math:`\sqrt{\text{smallest normal float64}}` (1.5e-154):
 #: below it :math:`|q|^2` underflows, so such a quaternion counts as zero.
@@ -53,11 +53,6 @@ MIN_NORM = math.sqrt(np.finfo(np.float64).tiny)
 #: Largest accepted quaternion norm, :math:`\sqrt{\text{largest float64}}` (1.3e154): above it
 #: :math:`|q|^2` overflows.
 MAX_NORM = math.sqrt(np.finfo(np.float64).max)
-
-#: Below this angle (radians) :func:`rotvec_to_quat` takes :math:`\sin(\theta/2)/\theta` from
-#: its Taylor series :math:`1/2 - \theta^2/48`; the first omitted term, :math:`\theta^4/3840`,
-#: is below 3e-20 there, far under the rounding of the terms kept.
-TAYLOR_THRESHOLD = 1e-4
 
 _MIN_NORM2, _MAX_NORM2 = MIN_NORM * MIN_NORM, MAX_NORM * MAX_NORM  # the limits on |q|^2
 
@@ -219,14 +214,10 @@ def _quat_to_rotvec_rows(q):
 
 def _rotvec_to_quat_rows(v):
     r"""Kernel: :math:`q = [\cos(\theta/2),\; \frac{\sin(\theta/2)}{\theta} v]` with
-    :math:`\theta = |v|`, and the Taylor series :math:`\frac{1}{2} - \frac{\theta^2}{48}` below
-    ``TAYLOR_THRESHOLD``."""
-    theta2 = _dot(v, v)
-    theta = sqrt(theta2)
-    half = 0.5 * theta
-    small = theta < TAYLOR_THRESHOLD
-    ratio = where(small, 0.5 - theta2 / 48.0, sin(half) / where(small, 1.0, theta))
-    return [cos(half), *(ratio * c for c in v)]
+    :math:`\theta = |v|`: the half angle of Rodrigues' formula (see
+    :mod:`slamcourse.rotvec`)."""
+    w, u = _half_angle_of_rotvec(v)
+    return [w, *u]
 
 
 def _axis_angle_to_quat_rows(axis, angle):
@@ -542,10 +533,12 @@ def rotvec_to_quat(v):
     r"""Unit quaternion of rotation vectors ``v = θ n``:
     :math:`q = [\cos(\theta/2),\; \tfrac{\sin(\theta/2)}{\theta}\, v]`, :math:`\theta = |v|`.
 
-    Written in ``v`` rather than ``n`` there is no axis to normalise; below
-    ``TAYLOR_THRESHOLD`` = 1e-4 rad the factor :math:`\sin(\theta/2)/\theta` comes from its
-    Taylor series :math:`1/2 - \theta^2/48`, so ``v = 0`` gives ``[1, 0, 0, 0]`` exactly and
-    tiny vectors are accurate to rounding. Vectors longer than pi give ``w < 0`` (not flipped).
+    Written in ``v`` rather than ``n`` there is no axis to normalise; below a half angle of
+    ``slamcourse.rotvec.TAYLOR_THRESHOLD`` = 1e-4 rad the factor :math:`\sin(\theta/2)/\theta`
+    comes from its Taylor series :math:`\tfrac{1}{2}(1 - (\theta/2)^2/6) = 1/2 - \theta^2/48`,
+    so ``v = 0`` gives ``[1, 0, 0, 0]`` exactly and tiny vectors are accurate to rounding. This
+    is the half angle of :func:`slamcourse.rotvec_to_matrix` (one kernel for both). Vectors
+    longer than pi give ``w < 0`` (not flipped).
 
     Parameters
     ----------

@@ -18,7 +18,7 @@ import pytest
 import slamcourse as sc
 from slamcourse import quaternion as quat
 from slamcourse._blocks import BLOCK_ROWS
-from slamcourse.rotvec import DEFAULT_AXIS
+from slamcourse.rotvec import DEFAULT_AXIS, TAYLOR_THRESHOLD
 
 # no function may warn about overflow, underflow or 0/0 in its own arithmetic
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
@@ -284,7 +284,7 @@ def test_rotvec_to_quat_by_hand():
 
 def test_rotvec_to_quat_is_continuous_at_the_taylor_threshold():
     n = np.array([2.0, -3.0, 6.0]) / 7.0
-    theta = quat.TAYLOR_THRESHOLD * np.array([1 - 1e-9, 1 + 1e-9])
+    theta = 2 * TAYLOR_THRESHOLD * np.array([1 - 1e-9, 1 + 1e-9])  # its half angle
     q = sc.rotvec_to_quat(theta[:, None] * n)  # below and above: series and sin(θ/2)/θ
     ratio = q[:, 1:] / (theta[:, None] * n)
     expected = np.broadcast_to(0.5 - theta[:, None] ** 2 / 48, (2, 3))
