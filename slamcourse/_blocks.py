@@ -42,17 +42,23 @@ BLOCK_ROWS = 8192
 # --- element-wise functions for kernels: a column is an array (a block) or a float (one row) --
 
 
+#: From this many rows on, :func:`where` selects bits with a mask instead of ``numpy.where``.
+BIT_SELECT_ROWS = 4096
+
+
 def where(condition, a, b):
     r"""``a`` where ``condition`` holds, else ``b``; for one row ``a if condition else b``.
 
-    Both are evaluated: guard a division by selecting a safe divisor. For arrays the float64
-    bits are selected with a mask, :math:`b \oplus ((a \oplus b) \wedge m)`, the same result
-    as ``numpy.where``, which branches on every element: with a condition that changes
-    unpredictably from row to row (which diagonal entry is the largest) half its branches are
-    mispredicted and it is about 3x slower; the mask costs the same for any condition.
+    Both are evaluated: guard a division by selecting a safe divisor. For arrays of
+    ``BIT_SELECT_ROWS`` rows or more the float64 bits are selected with a mask,
+    :math:`b \oplus ((a \oplus b) \wedge m)`: the same result as ``numpy.where``, which branches
+    on every element, and on long arrays with a condition that changes unpredictably from row to
+    row (which diagonal entry is the largest) mispredicts half of them and is 2-3x slower.
     """
     if not isinstance(condition, np.ndarray):
         return a if condition else b
+    if condition.size < BIT_SELECT_ROWS:
+        return np.where(condition, a, b)
     mask = condition.astype(np.int64)
     np.negative(mask, out=mask)  # all 64 bits set where the condition holds
     a_bits = np.asarray(a, dtype=np.float64).view(np.int64)
