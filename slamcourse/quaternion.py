@@ -44,7 +44,14 @@ from ._blocks import (
 from ._validation import as_array, check_positive
 from .euler import LOCK_TOL, _matrix_to_euler_zyx_rows, warn_gimbal_lock
 from .rotation import ROTATION_TOL, _dot, as_rotation_matrix
-from .rotvec import _DEFAULT_AXIS, _half_angle_of_rotvec, _unit_and_norm, as_axis_angle, as_rotvec
+from .rotvec import (
+    _DEFAULT_AXIS,
+    _half_angle_of_rotvec,
+    _half_angle_to_matrix_rows,
+    _unit_and_norm,
+    as_axis_angle,
+    as_rotvec,
+)
 
 #: Smallest accepted quaternion norm, :math:`\sqrt{\text{smallest normal float64}}` (1.5e-154):
 #: below it :math:`|q|^2` underflows, so such a quaternion counts as zero.
@@ -154,28 +161,9 @@ def _rotate_rows(q, p):
 
 
 def _quat_to_matrix_rows(q):
-    r"""Kernel: the rotation matrix of ``q / |q|``, and :math:`|q|^2` (for the caller's check).
-
-    The diagonal is taken in the homogeneous form :math:`(w^2 + x^2 - y^2 - z^2) / |q|^2`
-    rather than :math:`1 - 2(y^2 + z^2) / |q|^2`: the same in exact arithmetic, but the
-    rounding of :math:`|q|^2` then scales the whole matrix alike instead of only its part
-    away from ``I``, and ``R`` stays orthogonal to 1e-15 at every angle.
-    """
-    w, x, y, z = q
-    ww, xx, yy, zz = w * w, x * x, y * y, z * z
-    a, b, c, d = ww + xx, yy + zz, ww - xx, yy - zz
-    norm2 = a + b
-    inv = reciprocal(norm2)  # a zero quaternion is refused by the caller afterwards
-    t = inv + inv  # 2 / |q|^2
-    xt, yt, zt = x * t, y * t, z * t
-    xy, xz, yz = x * yt, x * zt, y * zt  # 2 xy / |q|^2, ...
-    wx, wy, wz = w * xt, w * yt, w * zt
-    R = [
-        [(a - b) * inv, xy - wz, xz + wy],
-        [xy + wz, (c + d) * inv, yz - wx],
-        [xz - wy, yz + wx, (c - d) * inv],
-    ]
-    return R, norm2
+    r"""Kernel: the rotation matrix of ``q / |q|``, and :math:`|q|^2` (for the caller's check):
+    the half-angle form of Rodrigues' formula (:mod:`slamcourse.rotvec`) with ``q = [w, u]``."""
+    return _half_angle_to_matrix_rows(q[0], q[1:])
 
 
 def _norm3(v):

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._blocks import arctan2, blockwise, copysign, cos, maximum, sin, sqrt, where
+from ._blocks import arctan2, blockwise, copysign, cos, maximum, reciprocal, sin, sqrt, where
 from ._validation import as_array, largest_magnitude
 from .rotation import ROTATION_TOL, _dot, as_rotation_matrix
 
@@ -52,32 +52,31 @@ _DEFAULT_AXIS = tuple(DEFAULT_AXIS.tolist())  # entry by entry, for the kernels
 
 
 def _half_angle_to_matrix_rows(w, u):
-    r"""Kernel core: Rodrigues' formula from :math:`w = \cos(\theta/2)` and
-    :math:`u = \sin(\theta/2)\, n` (entry by entry), normalised by :math:`w^2 + |u|^2`:
+    r"""Kernel core: the rotation matrix of the quaternion :math:`[w, u]` divided by its
+    squared norm, and that norm :math:`|q|^2 = w^2 + |u|^2`.
 
     .. math:: R = \big((w^2 - |u|^2)\, I + 2\, u u^T + 2 w\, u^\wedge\big) / (w^2 + |u|^2).
 
-    With :math:`k = 2 / (w^2 + |u|^2)` the off-diagonal entries are :math:`k (u_i u_j \mp w u_l)`
-    and the diagonal ones :math:`k (w^2 + u_i^2) - 1 = 1 - k (|u|^2 - u_i^2)`; of these two equal
-    forms the one with the smaller product is used, which keeps every entry within about one
-    rounding of an exact rotation.
+    The diagonal is taken in the homogeneous form :math:`(w^2 + u_i^2 - u_j^2 - u_k^2) / |q|^2`
+    rather than :math:`1 - 2(u_j^2 + u_k^2) / |q|^2`: the same in exact arithmetic, but the
+    rounding of :math:`|q|^2` then scales the whole matrix alike instead of only its part away
+    from ``I``, and ``R`` stays orthogonal to 1e-15 at every angle.
     """
     x, y, z = u
     ww, xx, yy, zz = w * w, x * x, y * y, z * z
-    k = 2.0 / (ww + xx + yy + zz)
-
-    def diagonal(ui2, others):
-        near, far = k * (ww + ui2), k * others
-        return where(near < far, near - 1.0, 1.0 - far)
-
-    kx, ky, kz = k * x, k * y, k * z
-    xy, xz, yz = kx * y, kx * z, ky * z  # the symmetric part k u_i u_j
-    wx, wy, wz = kx * w, ky * w, kz * w  # the skew part k w u_l
-    return [
-        [diagonal(xx, yy + zz), xy - wz, xz + wy],
-        [xy + wz, diagonal(yy, xx + zz), yz - wx],
-        [xz - wy, yz + wx, diagonal(zz, xx + yy)],
+    a, b, c, d = ww + xx, yy + zz, ww - xx, yy - zz
+    norm2 = a + b
+    inv = reciprocal(norm2)  # a zero quaternion is refused by the caller afterwards
+    t = inv + inv  # 2 / |q|^2
+    xt, yt, zt = x * t, y * t, z * t
+    xy, xz, yz = x * yt, x * zt, y * zt  # 2 u_i u_j / |q|^2, the symmetric part
+    wx, wy, wz = w * xt, w * yt, w * zt  # 2 w u_l / |q|^2, the skew part
+    R = [
+        [(a - b) * inv, xy - wz, xz + wy],
+        [xy + wz, (c + d) * inv, yz - wx],
+        [xz - wy, yz + wx, (c - d) * inv],
     ]
+    return R, norm2
 
 
 def _half_angle_of_rotvec(v):
@@ -86,13 +85,13 @@ def _half_angle_of_rotvec(v):
     series below ``TAYLOR_THRESHOLD``), so no axis is needed."""
     h = 0.5 * sqrt(_dot(v, v))
     small = h < TAYLOR_THRESHOLD
-    half_sigma = 0.5 * where(small, 1.0 - h * h / 6.0, sin(h) / where(small, 1.0, h))
+    half_sigma = 0.5 * where(small, 1.0 - h * h / 6.0, sin(h) / maximum(h, TAYLOR_THRESHOLD))
     return cos(h), [half_sigma * c for c in v]
 
 
 def _rotvec_to_matrix_rows(v):
     """Kernel: Rodrigues' formula of rotation vectors ``v``, in the half angle."""
-    return _half_angle_to_matrix_rows(*_half_angle_of_rotvec(v))
+    return _half_angle_to_matrix_rows(*_half_angle_of_rotvec(v))[0]
 
 
 def _unit_and_norm(x):
@@ -112,7 +111,7 @@ def _axis_angle_to_matrix_rows(axis, angle):
     """Kernel: Rodrigues' formula with the axis normalised (a zero axis gives the identity)."""
     n, _ = _unit_and_norm(axis)
     sin_h = sin(0.5 * angle)
-    return _half_angle_to_matrix_rows(cos(0.5 * angle), [sin_h * c for c in n])
+    return _half_angle_to_matrix_rows(cos(0.5 * angle), [sin_h * c for c in n])[0]
 
 
 def _axis_from_symmetric_part(R, cos_t, w):
