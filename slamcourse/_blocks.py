@@ -46,10 +46,16 @@ BLOCK_ROWS = 8192
 BIT_SELECT_ROWS = 4096
 
 
+def _same_shape(value, condition: np.ndarray) -> bool:
+    """Whether ``value`` is an array of the shape of ``condition`` (so it can be the result)."""
+    return isinstance(value, np.ndarray) and value.shape == condition.shape
+
+
 def where(condition, a, b):
     r"""``a`` where ``condition`` holds, else ``b``; for one row ``a if condition else b``.
 
-    Both are evaluated: guard a division by selecting a safe divisor. For arrays of
+    Both are evaluated: guard a division by selecting a safe divisor. A condition that holds
+    nowhere (or everywhere) gives ``b`` (or ``a``) itself. For arrays of
     ``BIT_SELECT_ROWS`` rows or more the float64 bits are selected with a mask,
     :math:`b \oplus ((a \oplus b) \wedge m)`: the same result as ``numpy.where``, which branches
     on every element, and on long arrays with a condition that changes unpredictably from row to
@@ -57,6 +63,10 @@ def where(condition, a, b):
     """
     if not isinstance(condition, np.ndarray):
         return a if condition else b
+    if _same_shape(b, condition) and not condition.any():
+        return b  # holds nowhere: the usual case of a guard (Taylor branch, gimbal lock)
+    if _same_shape(a, condition) and condition.all():
+        return a
     if condition.size < BIT_SELECT_ROWS:
         return np.where(condition, a, b)
     mask = condition.astype(np.int64)

@@ -21,8 +21,13 @@ def _same_bits(a, b):
 
 
 @pytest.mark.parametrize("n", [1, 7, BIT_SELECT_ROWS - 1, BIT_SELECT_ROWS, 3 * BIT_SELECT_ROWS])
-def test_where_selects_the_bits_numpy_where_selects(n):
-    condition = RNG.random(n) < 0.5
+@pytest.mark.parametrize("kind", ["mixed", "nowhere", "everywhere"])
+def test_where_selects_the_bits_numpy_where_selects(n, kind):
+    condition = {
+        "mixed": RNG.random(n) < 0.5,
+        "nowhere": np.zeros(n, bool),
+        "everywhere": np.ones(n, bool),
+    }[kind]
     a = np.concatenate([SPECIAL, RNG.normal(size=n)])[:n]
     b = np.concatenate([SPECIAL[::-1], RNG.normal(size=n)])[:n]
     for x, y in [(a, b), (a, 2.0), (-0.0, b), (np.float64(3.0), b)]:
