@@ -17,8 +17,8 @@ results the same way (a matrix as a nested list of its nine entries). Each entry
 The two give the same bits: ``+ - * /`` and ``sqrt`` are correctly rounded IEEE operations in
 both, and the transcendental functions below (``sin``, ``cos``, ``arctan2``) are numpy's for a
 float too. A kernel uses only arithmetic, comparisons, ``&``/``|``, the builtin ``abs`` and the
-functions of this module, and guards its divisions with :func:`where` (a single row is Python
-arithmetic, where dividing by zero raises).
+functions of this module, and guards its divisions with :func:`where` or :func:`maximum` (a
+single row is Python arithmetic, where dividing by zero raises).
 
 Some functions refuse bad rows only after their kernel has run (a zero quaternion, found from the
 :math:`|q|^2` the kernel computes anyway, which saves a pass over the input). Such rows may give
