@@ -187,9 +187,7 @@ def _quat_to_axis_angle_rows(q):
     v = q[1:]
     norm_v = _norm3(v)
     angle = 2.0 * arctan2(norm_v, q[0])
-    has_axis = norm_v > 0.0
-    if all_true(has_axis):
-        return [c / norm_v for c in v], angle
+    has_axis = norm_v > 0.0  # where() itself is a no-op when every row has an axis
     divisor = where(has_axis, norm_v, 1.0)
     return [where(has_axis, c / divisor, d) for c, d in zip(v, _DEFAULT_AXIS, strict=True)], angle
 
