@@ -15,10 +15,10 @@ results the same way (a matrix as a nested list of its nine entries). Each entry
   dozen float operations instead of a few dozen ufunc calls of about a microsecond each.
 
 The two give the same bits: ``+ - * /`` and ``sqrt`` are correctly rounded IEEE operations in
-both, and the transcendental functions below (``sin``, ``cos``, ``arctan2``) are numpy's for a
-float too. A kernel uses only arithmetic, comparisons, ``&``/``|``, the builtin ``abs`` and the
-functions of this module, and guards its divisions with :func:`where` or :func:`maximum` (a
-single row is Python arithmetic, where dividing by zero raises).
+both, and the transcendental functions below (``sin``, ``cos``, ``tan``, ``arctan2``) are
+numpy's for a float too. A kernel uses only arithmetic, comparisons, ``&``/``|``, the builtin
+``abs`` and the functions of this module, and guards its divisions with :func:`where` or
+:func:`maximum` (a single row is Python arithmetic, where dividing by zero raises).
 
 Some functions refuse bad rows only after their kernel has run (a zero quaternion, found from the
 :math:`|q|^2` the kernel computes anyway, which saves a pass over the input). Such rows may give
@@ -94,6 +94,11 @@ def sin(x):
 def cos(x):
     """:math:`\\cos x` by numpy, also for one row (so both give the same bits)."""
     return np.cos(x) if isinstance(x, np.ndarray) else float(np.cos(x))
+
+
+def tan(x):
+    """:math:`\\tan x` by numpy, also for one row (so both give the same bits)."""
+    return np.tan(x) if isinstance(x, np.ndarray) else float(np.tan(x))
 
 
 def arctan2(y, x):

@@ -46,8 +46,9 @@ from .euler import LOCK_TOL, _matrix_to_euler_zyx_rows, warn_gimbal_lock
 from .rotation import ROTATION_TOL, _dot, as_rotation_matrix
 from .rotvec import (
     _DEFAULT_AXIS,
-    _half_angle_of_rotvec,
+    SQUARES_IN_RANGE,
     _half_angle_to_matrix_rows,
+    _quarter_angle_quat,
     _unit_and_norm,
     as_axis_angle,
     as_rotvec,
@@ -55,11 +56,11 @@ from .rotvec import (
 
 #: Smallest accepted quaternion norm, :math:`\sqrt{\text{smallest normal float64}}` (1.5e-154):
 #: below it :math:`|q|^2` underflows, so such a quaternion counts as zero.
-MIN_NORM = math.sqrt(np.finfo(np.float64).tiny)
+MIN_NORM = SQUARES_IN_RANGE[0]
 
 #: Largest accepted quaternion norm, :math:`\sqrt{\text{largest float64}}` (1.3e154): above it
 #: :math:`|q|^2` overflows.
-MAX_NORM = math.sqrt(np.finfo(np.float64).max)
+MAX_NORM = SQUARES_IN_RANGE[1]
 
 _MIN_NORM2, _MAX_NORM2 = MIN_NORM * MIN_NORM, MAX_NORM * MAX_NORM  # the limits on |q|^2
 
@@ -166,30 +167,14 @@ def _quat_to_matrix_rows(q):
     return _half_angle_to_matrix_rows(q[0], q[1:])
 
 
-def _norm3(v):
-    r""":math:`|v| = \sqrt{v^T v}` of 3-vectors, also for vectors whose squares underflow or
-    overflow (a rotation by 1e-300 rad keeps its angle and axis).
-
-    Only in that rare case is ``v`` first divided by its largest component (row by row, so a
-    row's result does not depend on the other rows of its block).
-    """
-    norm = sqrt(_dot(v, v))  # an overflow gives inf, caught by the test below
-    in_range = (norm >= MIN_NORM) & (norm <= MAX_NORM)
-    if all_true(in_range):
-        return norm
-    return where(in_range, norm, _unit_and_norm(v)[1])
-
-
 def _quat_to_axis_angle_rows(q):
     r"""Kernel: unit axis and angle in [0, pi]: :math:`\theta = 2 \operatorname{atan2}(|v|, w)`
     after flipping to ``w >= 0``, :math:`n = v / |v|` (``DEFAULT_AXIS`` when ``v = 0``)."""
     q = _first_component_positive(q)
-    v = q[1:]
-    norm_v = _norm3(v)
+    unit, norm_v = _unit_and_norm(q[1:])
     angle = 2.0 * arctan2(norm_v, q[0])
     has_axis = norm_v > 0.0  # where() itself is a no-op when every row has an axis
-    divisor = where(has_axis, norm_v, 1.0)
-    return [where(has_axis, c / divisor, d) for c, d in zip(v, _DEFAULT_AXIS, strict=True)], angle
+    return [where(has_axis, c, d) for c, d in zip(unit, _DEFAULT_AXIS, strict=True)], angle
 
 
 def _quat_to_rotvec_rows(q):
@@ -200,19 +185,21 @@ def _quat_to_rotvec_rows(q):
 
 def _rotvec_to_quat_rows(v):
     r"""Kernel: :math:`q = [\cos(\theta/2),\; \frac{\sin(\theta/2)}{\theta} v]` with
-    :math:`\theta = |v|`: the half angle of Rodrigues' formula (see
-    :mod:`slamcourse.rotvec`)."""
-    w, u = _half_angle_of_rotvec(v)
-    return [w, *u]
+    :math:`\theta = |v|`, from :math:`\tau = \tan(\theta/4)` as in Rodrigues' formula (see
+    :mod:`slamcourse.rotvec`): :math:`q = [1 - \tau^2,\; \frac{2\tau}{\theta} v]
+    / (1 + \tau^2)`."""
+    w, u, tau = _quarter_angle_quat(v)
+    scale = 1.0 + tau * tau
+    return [w / scale, *(c / scale for c in u)]
 
 
 def _axis_angle_to_quat_rows(axis, angle):
-    r"""Kernel: :math:`q = [\cos(\theta/2),\; \frac{\sin(\theta/2)}{|a|} a]` for axes ``a``, so
-    that ``n = a / |a|`` (a zero axis, allowed with the angle 0, gives ``[1, 0, 0, 0]``)."""
-    norm = _norm3(axis)
+    r"""Kernel: :math:`q = [\cos(\theta/2),\; \sin(\theta/2)\, a / |a|]` for axes ``a`` (a zero
+    axis, allowed with the angle 0, gives ``[1, 0, 0, 0]``)."""
+    n, _ = _unit_and_norm(axis)
     half = 0.5 * angle
-    factor = sin(half) / where(norm > 0.0, norm, 1.0)
-    return [cos(half), *(factor * c for c in axis)]
+    sin_half = sin(half)
+    return [cos(half), *(sin_half * c for c in n)]
 
 
 def _matrix_to_quat_rows(R):
@@ -519,11 +506,13 @@ def rotvec_to_quat(v):
     r"""Unit quaternion of rotation vectors ``v = θ n``:
     :math:`q = [\cos(\theta/2),\; \tfrac{\sin(\theta/2)}{\theta}\, v]`, :math:`\theta = |v|`.
 
-    Written in ``v`` rather than ``n`` there is no axis to normalise; below a half angle of
-    ``slamcourse.rotvec.TAYLOR_THRESHOLD`` = 1e-4 rad the factor :math:`\sin(\theta/2)/\theta`
-    comes from its Taylor series :math:`\tfrac{1}{2}(1 - (\theta/2)^2/6) = 1/2 - \theta^2/48`,
+    It is computed from one tangent, :math:`\tau = \tan(\theta/4)`: the tangent half-angle
+    identities give :math:`q = [1 - \tau^2,\; \kappa v] / (1 + \tau^2)` with
+    :math:`\kappa = 2\tau/\theta`. Written in ``v`` rather than ``n`` there is no axis to
+    normalise; below a quarter angle of ``slamcourse.rotvec.TAYLOR_THRESHOLD`` = 1e-4 rad the
+    factor :math:`\kappa` comes from its Taylor series :math:`\tfrac{1}{2} + (\theta/4)^2/6`,
     so ``v = 0`` gives ``[1, 0, 0, 0]`` exactly and tiny vectors are accurate to rounding. This
-    is the half angle of :func:`slamcourse.rotvec_to_matrix` (one kernel for both). Vectors
+    is the quaternion of :func:`slamcourse.rotvec_to_matrix` (one kernel for both). Vectors
     longer than pi give ``w < 0`` (not flipped).
 
     Parameters

@@ -10,10 +10,16 @@ It is evaluated in the half angle: with :math:`w = \cos(\theta/2)` and
 :math:`1 - \cos\theta = 2 \sin^2(\theta/2)` and :math:`\sin\theta = 2 \sin(\theta/2)\cos(\theta/2)`
 turn it into
 
-.. math:: R = (w^2 - |u|^2)\, I + 2\, u u^T + 2 w\, u^\wedge ,
+.. math:: R = \big((w^2 - |u|^2)\, I + 2\, u u^T + 2 w\, u^\wedge\big) / (w^2 + |u|^2),
 
-which has no cancellation near θ = 0 and is a rotation for any rounded ``(w, u)`` once divided
-by :math:`w^2 + |u|^2` (= 1): the produced matrices are orthogonal to rounding.
+which has no cancellation near θ = 0 and, because of the division by :math:`w^2 + |u|^2`
+(= 1), is a rotation for any rounded ``(w, u)``: the produced matrices are orthogonal to
+rounding. That division also means ``(w, u)`` is needed only up to a common factor, and one
+tangent gives it: with :math:`\tau = \tan(\theta/4)`, the tangent half-angle identities
+:math:`\cos(\theta/2) = (1 - \tau^2)/(1 + \tau^2)` and :math:`\sin(\theta/2) = 2\tau/(1 + \tau^2)`
+make ``(w, u)`` proportional to :math:`(1 - \tau^2,\; 2\tau n)`. One ``tan`` per rotation costs
+less than a ``sin`` and a ``cos`` (on x86-64 with AVX-512 numpy's ``tan`` is even vectorised and
+its ``sin`` and ``cos`` are not), and is as accurate.
 
 Back from the matrix: :math:`\operatorname{tr} R = 1 + 2\cos\theta` and
 :math:`(R - R^T)^\vee = 2 \sin\theta\, n`. The textbook :math:`\theta = \arccos((\operatorname{tr}
@@ -24,15 +30,29 @@ pi, where the skew part vanishes, the axis comes from the symmetric part
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from ._blocks import arctan2, blockwise, copysign, cos, maximum, reciprocal, sin, sqrt, where
+from ._blocks import (
+    all_true,
+    arctan2,
+    blockwise,
+    copysign,
+    cos,
+    maximum,
+    reciprocal,
+    sin,
+    sqrt,
+    tan,
+    where,
+)
 from ._validation import as_array, largest_magnitude
 from .rotation import ROTATION_TOL, _dot, as_rotation_matrix
 
-#: Below this half angle θ/2 (radians) ``sin(θ/2) / (θ/2)`` is taken from its Taylor series
-#: ``1 - (θ/2)²/6``; the first omitted term, ``(θ/2)⁴/120``, is below 1e-18 there, far under
-#: the rounding of the terms kept. It also covers θ = 0 and θ² underflowing to 0.
+#: Below this quarter angle θ/4 (radians) ``tan(θ/4) / (θ/4)`` is taken from its Taylor series
+#: ``1 + (θ/4)²/3``; the first omitted term, ``2 (θ/4)⁴/15``, is below 2e-17 there, under the
+#: rounding of the terms kept. It also covers θ = 0 and θ² underflowing to 0.
 TAYLOR_THRESHOLD = 1e-4
 
 #: Largest accepted component of a rotation vector: θ² must not overflow (at this size an angle
@@ -42,6 +62,11 @@ MAX_ROTVEC_NORM = 1e150
 #: The axis is taken from the symmetric part when ``cos θ`` is below this (θ > 2π/3): there the
 #: skew part ``2 sin θ n`` is too small to give the axis direction to full precision.
 SYMMETRIC_PART_COS = -0.5
+
+#: The lengths :math:`|x|` of 3-vectors between which :math:`x^T x` is computed as it stands:
+#: :math:`\sqrt{\text{smallest normal float64}}` (1.5e-154) and :math:`\sqrt{\text{largest
+#: float64}}` (1.3e154). Outside, :math:`x^T x` underflows or overflows.
+SQUARES_IN_RANGE = (math.sqrt(np.finfo(np.float64).tiny), math.sqrt(np.finfo(np.float64).max))
 
 #: The axis returned for the angle 0, where every axis describes the identity.
 DEFAULT_AXIS = np.array([1.0, 0.0, 0.0])
@@ -79,32 +104,52 @@ def _half_angle_to_matrix_rows(w, u):
     return R, norm2
 
 
-def _half_angle_of_rotvec(v):
-    r""":math:`w = \cos(\theta/2)` and :math:`u = \sin(\theta/2)\, n = \tfrac{1}{2} \sigma v` of
-    rotation vectors ``v``, with :math:`\sigma = \sin(\theta/2) / (\theta/2)` (its Taylor
-    series below ``TAYLOR_THRESHOLD``), so no axis is needed."""
-    h = 0.5 * sqrt(_dot(v, v))
-    small = h < TAYLOR_THRESHOLD
-    half_sigma = 0.5 * where(small, 1.0 - h * h / 6.0, sin(h) / maximum(h, TAYLOR_THRESHOLD))
-    return cos(h), [half_sigma * c for c in v]
+def _quarter_angle_quat(v):
+    r"""The quaternion of rotation vectors ``v`` as :math:`[w, u] / (1 + \tau^2)`, from
+    :math:`\tau = \tan(\theta/4)`: one tangent per row instead of a sine and a cosine.
+
+    The tangent half-angle identities :math:`\cos(\theta/2) = (1 - \tau^2) / (1 + \tau^2)`
+    and :math:`\sin(\theta/2) = 2\tau / (1 + \tau^2)` give
+
+    .. math:: q = [\cos(\theta/2),\; \sin(\theta/2)\, n] = [1 - \tau^2,\; 2\tau n] / (1 + \tau^2).
+
+    Returns :math:`w = (1 - \tau)(1 + \tau)`, :math:`u = 2\tau n = \kappa v` with
+    :math:`\kappa = 2\tau / \theta = \tan(\theta/4) / (\theta/2)`, and :math:`\tau`.
+    Below a quarter angle of ``TAYLOR_THRESHOLD`` :math:`\kappa` comes from its Taylor series
+    :math:`\tfrac{1}{2} + (\theta/4)^2 / 6`, so no axis is needed and ``v = 0`` gives
+    ``[1, 0, 0, 0]`` exactly.
+    """
+    quarter = 0.25 * sqrt(_dot(v, v))
+    tau = tan(quarter)
+    closed_form = 0.5 * tau / maximum(quarter, TAYLOR_THRESHOLD)
+    kappa = where(quarter < TAYLOR_THRESHOLD, 0.5 + quarter * quarter / 6.0, closed_form)
+    return (1.0 - tau) * (1.0 + tau), [kappa * c for c in v], tau
 
 
 def _rotvec_to_matrix_rows(v):
     """Kernel: Rodrigues' formula of rotation vectors ``v``, in the half angle."""
-    return _half_angle_to_matrix_rows(*_half_angle_of_rotvec(v))[0]
+    w, u, _ = _quarter_angle_quat(v)  # a multiple of the quaternion of v
+    return _half_angle_to_matrix_rows(w, u)[0]
 
 
 def _unit_and_norm(x):
-    """The vectors ``x`` as unit vectors and their lengths; a zero vector gives (0, 0).
+    r"""The vectors ``x`` as unit vectors and their lengths :math:`|x| = \sqrt{x^T x}`; a zero
+    vector gives (0, 0, 0) and 0.
 
-    Each vector is first divided by its largest component, so that the squares in the norm
-    neither overflow nor underflow, however long or short the vector.
+    Where the squares would underflow or overflow (:math:`|x|` outside
+    ``SQUARES_IN_RANGE``, rare) the vector is first divided by its largest component, row by
+    row, so that a rotation by 1e-300 rad keeps its angle and a unit axis.
     """
-    largest = maximum(maximum(abs(x[0]), abs(x[1])), abs(x[2]))
-    u = [c / where(largest == 0.0, 1.0, largest) for c in x]
-    length = sqrt(_dot(u, u))
-    unit = [c / maximum(length, 1.0) for c in u]  # length >= 1 unless u = 0
-    return unit, largest * length
+    length = sqrt(_dot(x, x))  # an overflow gives inf, caught by the test below
+    in_range = (length >= SQUARES_IN_RANGE[0]) & (length <= SQUARES_IN_RANGE[1])
+    scale = 1.0
+    if not all_true(in_range):
+        largest = maximum(maximum(abs(x[0]), abs(x[1])), abs(x[2]))
+        scale = where(in_range | (largest == 0.0), 1.0, largest)
+        x = [c / scale for c in x]
+        length = sqrt(_dot(x, x))
+    divisor = where(length > 0.0, length, 1.0)
+    return [c / divisor for c in x], scale * length
 
 
 def _axis_angle_to_matrix_rows(axis, angle):
@@ -200,12 +245,13 @@ def rotvec_to_matrix(v):
           = (w^2 - |u|^2)\, I + 2\, u u^T + 2 w\, u^\wedge,
 
     with :math:`\theta = \lVert v \rVert`, :math:`w = \cos(\theta/2)` and
-    :math:`u = \sin(\theta/2)\, n = \tfrac{1}{2}\sigma v`, :math:`\sigma = \sin(\theta/2) /
-    (\theta/2)` (the half-angle form, see the module docstring). Written in ``v`` the formula
-    needs no axis and is smooth at θ = 0: below ``TAYLOR_THRESHOLD`` = 1e-4 rad (half angle)
-    :math:`\sigma = 1 - (\theta/2)^2 / 6` from its Taylor series, so ``v = 0`` gives the identity
-    exactly and tiny vectors are accurate to rounding. The result is divided by
-    :math:`w^2 + |u|^2`, so it is orthogonal to rounding.
+    :math:`u = \sin(\theta/2)\, n`, the result divided by :math:`w^2 + |u|^2` (so it is
+    orthogonal to rounding), and ``(w, u)`` taken as :math:`(1 - \tau^2,\; \kappa v)` with
+    :math:`\tau = \tan(\theta/4)` and :math:`\kappa = 2\tau / \theta` (the half-angle form, see
+    the module docstring). Written in ``v`` the formula needs no axis and is smooth at θ = 0:
+    below ``TAYLOR_THRESHOLD`` = 1e-4 rad (quarter angle) :math:`\kappa = \tfrac{1}{2} +
+    (\theta/4)^2 / 6` from its Taylor series, so ``v = 0`` gives the identity exactly and tiny
+    vectors are accurate to rounding.
 
     Parameters
     ----------

@@ -221,6 +221,18 @@ def test_axis_angle_to_quat_normalises_tiny_and_huge_axes():
         )  # fmt: skip
 
 
+def test_subnormal_axes_and_vector_parts_give_unit_axes():
+    # |a| = 1.1e-309 is itself subnormal, so a / |a| would keep only ~47 bits: the vector is
+    # rescaled by its largest component first (found by hypothesis, theta = 2.2e-309)
+    tiny = 6.42323496e-310
+    unit = np.array([1.0, -1.0, 1.0]) / np.sqrt(3.0)
+    q = sc.axis_angle_to_quat([tiny, -tiny, tiny], 0.4)
+    np.testing.assert_allclose(q, [np.cos(0.2), *(np.sin(0.2) * unit)], rtol=0, atol=EPS)
+    axis, angle = sc.quat_to_axis_angle([1.0, tiny, -tiny, tiny])
+    np.testing.assert_allclose(axis, unit, rtol=0, atol=EPS)
+    assert abs(angle - 2 * tiny * np.sqrt(3.0)) <= 2 * np.spacing(0.0)  # subnormal rounding
+
+
 def test_zero_axis_with_zero_angle_is_the_identity():
     np.testing.assert_array_equal(sc.axis_angle_to_quat([0, 0, 0], 0.0), ONE)
     q = sc.axis_angle_to_quat([[0, 0, 0], [0, 0, 1]], [0.0, np.pi])
@@ -284,11 +296,12 @@ def test_rotvec_to_quat_by_hand():
 
 def test_rotvec_to_quat_is_continuous_at_the_taylor_threshold():
     n = np.array([2.0, -3.0, 6.0]) / 7.0
-    theta = 2 * TAYLOR_THRESHOLD * np.array([1 - 1e-9, 1 + 1e-9])  # its half angle
-    q = sc.rotvec_to_quat(theta[:, None] * n)  # below and above: series and sin(θ/2)/θ
+    theta = 4 * TAYLOR_THRESHOLD * np.array([1 - 1e-9, 1 + 1e-9])  # its quarter angle
+    q = sc.rotvec_to_quat(theta[:, None] * n)  # below and above: series and tan(θ/4)/(θ/2)
     ratio = q[:, 1:] / (theta[:, None] * n)
     expected = np.broadcast_to(0.5 - theta[:, None] ** 2 / 48, (2, 3))
-    np.testing.assert_allclose(ratio, expected, rtol=EPS)
+    # kappa, its product with v and the division by 1 + tau^2 round: 2 ulp of 0.5 at most
+    np.testing.assert_allclose(ratio, expected, rtol=2 * EPS)
 
 
 def test_rotvec_and_axis_angle_give_one_quaternion():

@@ -60,7 +60,7 @@ def test_matches_the_slide_formula_and_scipy():
         assert_allclose(r, _slide_rodrigues(vi / theta, theta), rtol=0, atol=2e-15)
 
 
-@pytest.mark.parametrize("theta", [1e-300, 1e-170, 1e-12, 1e-8, 0.9 * TAYLOR_THRESHOLD])
+@pytest.mark.parametrize("theta", [1e-300, 1e-170, 1e-12, 1e-8, 3.6 * TAYLOR_THRESHOLD])
 def test_tiny_rotation_vectors_keep_full_relative_precision(theta):
     v = theta * np.array([0.6, -0.8, 0.0])
     R = rotvec_to_matrix(v)
@@ -73,8 +73,8 @@ def test_tiny_rotation_vectors_keep_full_relative_precision(theta):
 
 
 def test_the_taylor_branch_joins_the_closed_form_smoothly():
-    # the Taylor series is used below a half angle of TAYLOR_THRESHOLD, i.e. theta < 2e-4
-    theta = 2 * TAYLOR_THRESHOLD * np.array([1 - 1e-9, 1 + 1e-9])
+    # the Taylor series is used below a quarter angle of TAYLOR_THRESHOLD, i.e. theta < 4e-4
+    theta = 4 * TAYLOR_THRESHOLD * np.array([1 - 1e-9, 1 + 1e-9])
     R = rotvec_to_matrix(theta[:, None] * np.array([0.0, 0.0, 1.0]))
     assert_allclose(R, rotz(theta), rtol=0, atol=2e-16)
 

@@ -412,7 +412,7 @@ def _poses(rotations):
 def _travel_cases():
     rng = np.random.default_rng(66)
     wobble = sc.rotvec_to_matrix(np.cumsum(0.2 * rng.normal(size=(12, 3)), axis=0))
-    same = sc.rotvec_to_matrix([-1.0, -1.0, -1.0])
+    same = sc.rotvec_to_matrix([-1.0, 0.5, 2.0])
     return (
         ("for a full turn about z in 10 steps of 36 degrees (net rotation 0)",
          _poses(sc.rotz(np.deg2rad(np.arange(0.0, 361.0, 36.0))))),
