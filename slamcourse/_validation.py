@@ -31,13 +31,14 @@ def _all_finite(arr: np.ndarray) -> bool:
 
 
 def largest_magnitude(arr: np.ndarray) -> float:
-    """The largest :math:`|x|` of the (finite) values of ``arr``; 0 for an empty array."""
+    """The largest :math:`|x|` of the values of ``arr``: NaN if one is NaN, 0 if there are none."""
     if arr.size <= _FEW_VALUES:
-        return max(map(abs, arr.ravel().tolist()), default=0.0)
+        values = [abs(x) for x in arr.ravel().tolist()]
+        return math.nan if any(map(math.isnan, values)) else max(values, default=0.0)
     return float(np.abs(arr).max(initial=0.0))
 
 
-def as_array(value, name: str, trailing: tuple[int, ...] = ()) -> np.ndarray:
+def as_array(value, name: str, trailing: tuple[int, ...] = (), finite: bool = True) -> np.ndarray:
     """Return ``value`` as a float64 array with the given trailing shape, all values finite.
 
     Parameters
@@ -49,6 +50,10 @@ def as_array(value, name: str, trailing: tuple[int, ...] = ()) -> np.ndarray:
     trailing : tuple of int
         The required trailing shape, e.g. ``(3,)`` for points or ``(3, 3)`` for matrices;
         any number of leading (batch) axes may come before it.
+    finite : bool, optional
+        Check that every value is finite (default). A caller whose own range check fails on
+        NaN and inf anyway (a norm, :math:`\\lVert R^T R - I \rVert_F`) passes False, saving a
+        pass over the data, and calls :func:`refuse_non_finite` when that check fails.
 
     Returns
     -------
@@ -58,7 +63,8 @@ def as_array(value, name: str, trailing: tuple[int, ...] = ()) -> np.ndarray:
     Raises
     ------
     ValueError
-        If the value is not numeric, has the wrong trailing shape, or holds NaN or inf.
+        If the value is not numeric, has the wrong trailing shape, or (with ``finite``) holds
+        NaN or inf.
     """
     try:
         arr = np.asarray(value, dtype=np.float64)
@@ -71,6 +77,13 @@ def as_array(value, name: str, trailing: tuple[int, ...] = ()) -> np.ndarray:
         raise ValueError(
             f"{name}: expected shape {_shape_text(trailing)}, got {arr.shape}"
         )
+    if finite:
+        refuse_non_finite(arr, name)
+    return arr
+
+
+def refuse_non_finite(arr: np.ndarray, name: str) -> None:
+    """Raise the ``ValueError`` for the first NaN or inf of ``arr``, if it holds one."""
     if not _all_finite(arr):
         bad = ~np.isfinite(arr)
         first = tuple(int(i) for i in np.argwhere(bad)[0])
@@ -78,7 +91,6 @@ def as_array(value, name: str, trailing: tuple[int, ...] = ()) -> np.ndarray:
             f"{name}: expected finite values, got {int(bad.sum())} non-finite "
             f"(first at index {first}: {arr[first]})"
         )
-    return arr
 
 
 def check_positive(value: float, name: str) -> float:

@@ -41,7 +41,7 @@ from ._blocks import (
     sqrt,
     where,
 )
-from ._validation import as_array, check_positive
+from ._validation import as_array, check_positive, refuse_non_finite
 from .euler import LOCK_TOL, _matrix_to_euler_zyx_rows, warn_gimbal_lock
 from .rotation import ROTATION_TOL, _dot, as_rotation_matrix
 from .rotvec import (
@@ -73,7 +73,7 @@ def _as_quat(q, name: str, allow_zero: bool = False) -> tuple[np.ndarray, np.nda
     Checks the shape, that the values are finite and that every norm is at most ``MAX_NORM``
     and, unless ``allow_zero``, at least ``MIN_NORM``.
     """
-    q = as_array(q, name, (4,))
+    q = as_array(q, name, (4,), finite=False)  # NaN and inf fail the norm test
     n2 = np.einsum("...i,...i->...", q, q)
     _check_norms(q, n2, name, allow_zero)
     return q, n2
@@ -82,10 +82,12 @@ def _as_quat(q, name: str, allow_zero: bool = False) -> tuple[np.ndarray, np.nda
 def _check_norms(q, n2, name: str, allow_zero: bool = False):
     """Raise the ``ValueError`` for the first quaternion of ``q`` whose squared norm ``n2`` is
     out of range (see :func:`_as_quat`); return quietly if there is none. ``n2`` may have the
-    batch shape of ``q`` broadcast with other inputs."""
+    batch shape of ``q`` broadcast with other inputs. A NaN or inf in ``q`` gives a NaN or inf
+    ``n2``, out of range too: it raises the ``ValueError`` of ``refuse_non_finite``."""
     inside = (n2 >= (0.0 if allow_zero else _MIN_NORM2)) & (n2 <= _MAX_NORM2)
     if all_true(inside):
         return
+    refuse_non_finite(q, name)
     index = tuple(int(i) for i in np.argwhere(~inside)[0])
     at = f" at index {index}" if index else ""
     norm = math.hypot(*np.broadcast_to(q, np.shape(n2) + (4,))[index])
@@ -424,7 +426,7 @@ def quat_rotate(q, p):
     ValueError
         On wrong shapes, non-finite values or a zero quaternion.
     """
-    q, p = as_array(q, "q", (4,)), as_array(p, "p", (3,))
+    q, p = as_array(q, "q", (4,), finite=False), as_array(p, "p", (3,))
     moved, norm2 = blockwise(_rotate_rows, [(q, 1), (p, 1)], [(3,), ()])
     _check_norms(q, norm2, "q")
     return moved
@@ -601,7 +603,7 @@ def quat_to_matrix(q):
     ValueError
         On a wrong shape, non-finite values or a zero quaternion.
     """
-    q = as_array(q, "q", (4,))
+    q = as_array(q, "q", (4,), finite=False)  # NaN and inf fail the norm check
     R, norm2 = blockwise(_quat_to_matrix_rows, [(q, 1)], [(3, 3), ()])
     _check_norms(q, norm2, "q")
     return R
@@ -717,7 +719,7 @@ def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
     GimbalLockWarning
         If any quaternion is at the lock.
     """
-    q = as_array(q, "q", (4,))
+    q = as_array(q, "q", (4,), finite=False)  # NaN and inf fail the norm check
     kernel = partial(_quat_to_euler_zyx_rows, lock_tol=check_positive(lock_tol, "lock_tol"))
     yaw, pitch, roll, locked, norm2 = blockwise(kernel, [(q, 1)], [(), (), (), (), ()])
     _check_norms(q, norm2, "q")

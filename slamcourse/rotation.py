@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._blocks import all_true, blockwise, sqrt
-from ._validation import as_array, check_positive
+from ._validation import as_array, check_positive, refuse_non_finite
 
 #: Default largest accepted :math:`\lVert R^T R - I \rVert_F`. A matrix built in float64 is
 #: orthogonal to about 1e-15; 1e-6 also accepts matrices printed with 7 significant digits.
@@ -120,11 +120,13 @@ def _index_text(batch_index: tuple[int, ...]) -> str:
     return f" at index {tuple(int(i) for i in batch_index)}" if batch_index else ""
 
 
-def _rotation_failure(R: np.ndarray, tol: float) -> str | None:
-    """The reason the worst matrix of ``R`` is not a rotation within ``tol``, or None if all are."""
+def _rotation_failure(R: np.ndarray, name: str, tol: float) -> str | None:
+    """The reason the worst matrix of ``R`` is not a rotation within ``tol``, or None if all are.
+    A NaN or inf fails both tests: it raises the ``ValueError`` of ``refuse_non_finite``."""
     residual, det = blockwise(_orthogonality_and_det_rows, [(R, 2)], [(), ()])
     if all_true(residual <= tol) and all_true(det > 0):  # the common case, in two passes
         return None
+    refuse_non_finite(R, name)
     residual, det = np.asarray(residual), np.asarray(det)
     worst = np.unravel_index(np.argmax(residual), residual.shape)
     if residual[worst] > tol:
@@ -174,9 +176,9 @@ def as_rotation_matrix(R, name: str = "R", tol: float = ROTATION_TOL) -> np.ndar
         value, the largest :math:`\lVert R^T R - I \rVert_F` of the batch (with its index), or
         the determinant of the first reflection (with its index and how many there are).
     """
-    R = as_array(R, name, (3, 3))
+    R = as_array(R, name, (3, 3), finite=False)  # NaN and inf fail the rotation test
     tol = check_positive(tol, "tol")
-    failure = _rotation_failure(R, tol)
+    failure = _rotation_failure(R, name, tol)
     if failure is not None:
         raise ValueError(f"{name}: {failure}")
     return R

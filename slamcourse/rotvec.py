@@ -47,7 +47,7 @@ from ._blocks import (
     tan,
     where,
 )
-from ._validation import as_array, largest_magnitude
+from ._validation import as_array, largest_magnitude, refuse_non_finite
 from .rotation import ROTATION_TOL, _dot, as_rotation_matrix
 
 #: Below this quarter angle θ/4 (radians) ``tan(θ/4) / (θ/4)`` is taken from its Taylor series
@@ -212,9 +212,10 @@ def _matrix_to_rotvec_rows(R):
 
 def as_rotvec(v, name: str = "v") -> np.ndarray:
     """``v`` as float64 rotation vectors (..., 3), refused beyond ``MAX_ROTVEC_NORM``."""
-    v = as_array(v, name, (3,))
+    v = as_array(v, name, (3,), finite=False)
     largest = largest_magnitude(v)
-    if largest > MAX_ROTVEC_NORM:
+    if not largest <= MAX_ROTVEC_NORM:  # also NaN and inf, refused as such first
+        refuse_non_finite(v, name)
         raise ValueError(
             f"{name}: expected components below {MAX_ROTVEC_NORM:g} rad, got {largest:g}"
         )
