@@ -51,29 +51,44 @@ def _same_shape(value, condition: np.ndarray) -> bool:
     return isinstance(value, np.ndarray) and value.shape == condition.shape
 
 
-def where(condition, a, b):
-    r"""``a`` where ``condition`` holds, else ``b``; for one row ``a if condition else b``.
+def selection(condition):
+    r"""The function ``select(a, b)``: ``a`` where ``condition`` holds, else ``b``; for one row
+    ``a if condition else b``. For a condition that selects several columns: the work that
+    depends on the condition alone is done once.
 
-    Both are evaluated: guard a division by selecting a safe divisor. A condition that holds
-    nowhere (or everywhere) gives ``b`` (or ``a``) itself. For arrays of
-    ``BIT_SELECT_ROWS`` rows or more the float64 bits are selected with a mask,
+    Both operands are evaluated: guard a division by selecting a safe divisor. A condition that
+    holds nowhere (or everywhere) gives ``b`` (or ``a``) itself. For arrays of
+    ``BIT_SELECT_ROWS`` rows or more the float64 bits are selected with a mask ``m``,
     :math:`b \oplus ((a \oplus b) \wedge m)`: the same result as ``numpy.where``, which branches
     on every element, and on long arrays with a condition that changes unpredictably from row to
     row (which diagonal entry is the largest) mispredicts half of them and is 2-3x slower.
     """
     if not isinstance(condition, np.ndarray):
-        return a if condition else b
-    if _same_shape(b, condition) and not condition.any():
-        return b  # holds nowhere: the usual case of a guard (Taylor branch, gimbal lock)
-    if _same_shape(a, condition) and condition.all():
-        return a
-    if condition.size < BIT_SELECT_ROWS:
-        return np.where(condition, a, b)
-    mask = condition.astype(np.int64)
-    np.negative(mask, out=mask)  # all 64 bits set where the condition holds
-    a_bits = np.asarray(a, dtype=np.float64).view(np.int64)
-    b_bits = np.asarray(b, dtype=np.float64).view(np.int64)
-    return (b_bits ^ ((a_bits ^ b_bits) & mask)).view(np.float64)
+        return lambda a, b: a if condition else b
+    anywhere = bool(condition.any())
+    everywhere = anywhere and bool(condition.all())
+    mask = None
+    if anywhere and not everywhere and condition.size >= BIT_SELECT_ROWS:
+        mask = condition.astype(np.int64)
+        np.negative(mask, out=mask)  # all 64 bits set where the condition holds
+
+    def select(a, b):
+        if not anywhere and _same_shape(b, condition):
+            return b  # holds nowhere: the usual case of a guard (Taylor branch, gimbal lock)
+        if everywhere and _same_shape(a, condition):
+            return a
+        if mask is None:
+            return np.where(condition, a, b)
+        a_bits = np.asarray(a, dtype=np.float64).view(np.int64)
+        b_bits = np.asarray(b, dtype=np.float64).view(np.int64)
+        return (b_bits ^ ((a_bits ^ b_bits) & mask)).view(np.float64)
+
+    return select
+
+
+def where(condition, a, b):
+    """``a`` where ``condition`` holds, else ``b``: ``selection(condition)(a, b)``."""
+    return selection(condition)(a, b)
 
 
 def all_true(condition) -> bool:

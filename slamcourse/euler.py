@@ -23,7 +23,7 @@ from functools import partial
 
 import numpy as np
 
-from ._blocks import arctan2, blockwise, copysign, cos, sin, sqrt, where
+from ._blocks import arctan2, blockwise, copysign, cos, selection, sin, sqrt, where
 from ._validation import as_array, check_positive
 from .rotation import ROTATION_TOL, as_rotation_matrix
 
@@ -70,12 +70,13 @@ def _matrix_to_euler_zyx_rows(R, lock_tol):
     (r00, r01, r02), (r10, r11, r12), (r20, _, _) = R
     cos_pitch = sqrt(r00 * r00 + r10 * r10)
     locked = cos_pitch < lock_tol
+    at_lock = selection(locked)
     # cos and sin of yaw = atan2(r10, r00), without evaluating cos and sin
-    inv = 1.0 / where(locked, 1.0, cos_pitch)
+    inv = 1.0 / at_lock(1.0, cos_pitch)
     cy, sy = r00 * inv, r10 * inv
-    yaw = arctan2(where(locked, -r01, r10), where(locked, r11, r00))
-    pitch = where(locked, copysign(0.5 * math.pi, -r20), arctan2(-r20, cos_pitch))
-    roll = where(locked, 0.0, arctan2(sy * r02 - cy * r12, cy * r11 - sy * r01))
+    yaw = arctan2(at_lock(-r01, r10), at_lock(r11, r00))
+    pitch = at_lock(copysign(0.5 * math.pi, -r20), arctan2(-r20, cos_pitch))
+    roll = at_lock(0.0, arctan2(sy * r02 - cy * r12, cy * r11 - sy * r01))
     return _without_minus_pi(yaw), pitch, _without_minus_pi(roll), locked
 
 

@@ -37,6 +37,7 @@ from ._blocks import (
     cos,
     maximum,
     reciprocal,
+    selection,
     sin,
     sqrt,
     where,
@@ -175,8 +176,8 @@ def _quat_to_axis_angle_rows(q):
     q = _first_component_positive(q)
     unit, norm_v = _unit_and_norm(q[1:])
     angle = 2.0 * arctan2(norm_v, q[0])
-    has_axis = norm_v > 0.0  # where() itself is a no-op when every row has an axis
-    return [where(has_axis, c, d) for c, d in zip(unit, _DEFAULT_AXIS, strict=True)], angle
+    has_axis = selection(norm_v > 0.0)  # a no-op when every row has an axis
+    return [has_axis(c, d) for c, d in zip(unit, _DEFAULT_AXIS, strict=True)], angle
 
 
 def _quat_to_rotvec_rows(q):
@@ -232,12 +233,9 @@ def _matrix_to_quat_rows(R):
     xy, xz, yz = r01 + r10, r02 + r20, r12 + r21  # 4 xy, 4 xz, 4 yz
     K = [[ww, wx, wy, wz], [wx, xx, xy, xz], [wy, xy, yy, yz], [wz, xz, yz, zz]]
     # the row with the largest diagonal entry: the larger of (w, x) against the larger of (y, z)
-    w_or_x, y_or_z = ww >= xx, yy >= zz
-    from_wx = maximum(ww, xx) >= maximum(yy, zz)
-    row = [
-        where(from_wx, where(w_or_x, kw, kx), where(y_or_z, ky, kz))
-        for kw, kx, ky, kz in zip(*K, strict=True)
-    ]
+    w_or_x, y_or_z = selection(ww >= xx), selection(yy >= zz)
+    from_wx = selection(maximum(ww, xx) >= maximum(yy, zz))
+    row = [from_wx(w_or_x(kw, kx), y_or_z(ky, kz)) for kw, kx, ky, kz in zip(*K, strict=True)]
     norm = sqrt(_squared_norm(row))
     return [c / norm for c in _first_component_positive(row)]
 

@@ -42,6 +42,7 @@ from ._blocks import (
     cos,
     maximum,
     reciprocal,
+    selection,
     sin,
     sqrt,
     tan,
@@ -171,13 +172,9 @@ def _axis_from_symmetric_part(R, cos_t, w):
     s01 = 0.5 * (R[0][1] + R[1][0])
     s02 = 0.5 * (R[0][2] + R[2][0])
     s12 = 0.5 * (R[1][2] + R[2][1])
-    pivot0 = (d0 >= d1) & (d0 >= d2)
-    pivot1 = d1 >= d2  # (where not pivot0)
-    col = [
-        where(pivot0, d0, where(pivot1, s01, s02)),
-        where(pivot0, s01, where(pivot1, d1, s12)),
-        where(pivot0, s02, where(pivot1, s12, d2)),
-    ]
+    pivot0 = selection((d0 >= d1) & (d0 >= d2))
+    pivot1 = selection(d1 >= d2)  # (where not pivot0)
+    col = [pivot0(d0, pivot1(s01, s02)), pivot0(s01, pivot1(d1, s12)), pivot0(s02, pivot1(s12, d2))]
     toward_w = _dot(col, w)
     first_nonzero = where(col[0] != 0.0, col[0], where(col[1] != 0.0, col[1], col[2]))
     sign = copysign(1.0, where(toward_w != 0.0, toward_w, first_nonzero))
@@ -198,10 +195,11 @@ def _matrix_to_axis_angle_rows(R):
     n, two_sin = _unit_and_norm(w)
     two_cos = R[0][0] + R[1][1] + R[2][2] - 1.0
     angle = arctan2(two_sin, two_cos)
-    from_skew = [where(two_sin > 0.0, c, d) for c, d in zip(n, _DEFAULT_AXIS, strict=True)]
-    near_pi = two_cos < 2.0 * SYMMETRIC_PART_COS
+    has_axis = selection(two_sin > 0.0)
+    from_skew = [has_axis(c, d) for c, d in zip(n, _DEFAULT_AXIS, strict=True)]
+    near_pi = selection(two_cos < 2.0 * SYMMETRIC_PART_COS)
     from_sym = _axis_from_symmetric_part(R, 0.5 * two_cos, w)
-    return [where(near_pi, a, b) for a, b in zip(from_sym, from_skew, strict=True)], angle
+    return [near_pi(a, b) for a, b in zip(from_sym, from_skew, strict=True)], angle
 
 
 def _matrix_to_rotvec_rows(R):

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from slamcourse import _blocks
-from slamcourse._blocks import BIT_SELECT_ROWS, blockwise, reciprocal, where
+from slamcourse._blocks import BIT_SELECT_ROWS, blockwise, reciprocal, selection, where
 
 RNG = np.random.default_rng(7)
 SPECIAL = np.array([0.0, -0.0, np.inf, -np.inf, np.nan, 5e-324, -1.5, 1e308])
@@ -30,12 +30,15 @@ def test_where_selects_the_bits_numpy_where_selects(n, kind):
     }[kind]
     a = np.concatenate([SPECIAL, RNG.normal(size=n)])[:n]
     b = np.concatenate([SPECIAL[::-1], RNG.normal(size=n)])[:n]
+    select = selection(condition)  # one selection, used on several pairs as the kernels do
     for x, y in [(a, b), (a, 2.0), (-0.0, b), (np.float64(3.0), b)]:
         _same_bits(where(condition, x, y), np.where(condition, x, y))
+        _same_bits(select(x, y), np.where(condition, x, y))
 
 
 def test_where_on_floats_is_a_conditional_expression():
     assert where(True, 1.0, 2.0) == 1.0 and where(False, 1.0, 2.0) == 2.0
+    assert selection(True)(1.0, 2.0) == 1.0 and selection(False)(1.0, 2.0) == 2.0
     assert math.copysign(1.0, where(True, -0.0, 0.0)) == -1.0
 
 
