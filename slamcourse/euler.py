@@ -63,7 +63,9 @@ def _matrix_to_euler_zyx_rows(R, lock_tol):
     :math:`p = \operatorname{atan2}(-R_{20}, c_p)`, :math:`y = \operatorname{atan2}(R_{10}, R_{00})`
     (so :math:`c_y = R_{00} / c_p`, :math:`s_y = R_{10} / c_p`), and roll from what is left,
     :math:`R_z(y)^T R = R_y(p) R_x(r)`, whose entries (1, 1) and (1, 2) are :math:`c_r` and
-    :math:`-s_r`: :math:`r = \mathrm{atan2}(s_y R_{02} - c_y R_{12}, c_y R_{11} - s_y R_{01})`.
+    :math:`-s_r`: :math:`r = \mathrm{atan2}(s_y R_{02} - c_y R_{12}, c_y R_{11} - s_y R_{01})`,
+    evaluated as :math:`\mathrm{atan2}(R_{10} R_{02} - R_{00} R_{12}, R_{00} R_{11} -
+    R_{10} R_{01})`: both arguments times :math:`c_p > 0`, which leaves the angle unchanged.
     At the lock (:math:`c_p <` ``lock_tol``): :math:`r = 0`, :math:`p = \pm\pi/2` (the sign of
     :math:`-R_{20}`) and :math:`y = \operatorname{atan2}(-R_{01}, R_{11})`.
     """
@@ -71,12 +73,10 @@ def _matrix_to_euler_zyx_rows(R, lock_tol):
     cos_pitch = sqrt(r00 * r00 + r10 * r10)
     locked = cos_pitch < lock_tol
     at_lock = selection(locked)
-    # cos and sin of yaw = atan2(r10, r00), without evaluating cos and sin
-    inv = 1.0 / at_lock(1.0, cos_pitch)
-    cy, sy = r00 * inv, r10 * inv
     yaw = arctan2(at_lock(-r01, r10), at_lock(r11, r00))
     pitch = at_lock(copysign(0.5 * math.pi, -r20), arctan2(-r20, cos_pitch))
-    roll = at_lock(0.0, arctan2(sy * r02 - cy * r12, cy * r11 - sy * r01))
+    # (c_y, s_y) = (r00, r10) / cos_pitch, and atan2 needs its arguments only up to that factor
+    roll = at_lock(0.0, arctan2(r10 * r02 - r00 * r12, r00 * r11 - r10 * r01))
     return _without_minus_pi(yaw), pitch, _without_minus_pi(roll), locked
 
 
@@ -115,7 +115,9 @@ def matrix_to_euler_zyx(R, tol: float = ROTATION_TOL, lock_tol: float = LOCK_TOL
         y = \operatorname{atan2}(R_{10}, R_{00}), \quad
         r = \operatorname{atan2}(s_y R_{02} - c_y R_{12},\; c_y R_{11} - s_y R_{01}),
 
-    where roll is read from :math:`R_z(y)^T R = R_y(p) R_x(r)`, so whatever rounding
+    with :math:`(c_y, s_y) = (R_{00}, R_{10}) / \cos p` (the roll ``atan2`` is evaluated with
+    both arguments times :math:`\cos p`, which leaves the angle unchanged and saves the
+    division). Roll is read from :math:`R_z(y)^T R = R_y(p) R_x(r)`, so whatever rounding
     is in yaw, roll compensates it and the three angles rebuild ``R`` to rounding, also close
     to the lock. Pitch from ``atan2`` keeps full precision near ±90°, where ``arcsin`` loses
     half the digits.
