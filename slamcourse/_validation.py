@@ -35,7 +35,8 @@ def largest_magnitude(arr: np.ndarray) -> float:
     if arr.size <= _FEW_VALUES:
         values = [abs(x) for x in arr.ravel().tolist()]
         return math.nan if any(map(math.isnan, values)) else max(values, default=0.0)
-    return float(np.abs(arr).max(initial=0.0))
+    # the larger of max and -min: two reductions, without an array of |x| (NaN propagates)
+    return float(np.maximum(arr.max(initial=0.0), 0.0 - arr.min(initial=0.0)))
 
 
 def as_array(value, name: str, trailing: tuple[int, ...] = (), finite: bool = True) -> np.ndarray:

@@ -117,13 +117,14 @@ def _quarter_angle_quat(v):
     Returns :math:`w = (1 - \tau)(1 + \tau)`, :math:`u = 2\tau n = \kappa v` with
     :math:`\kappa = 2\tau / \theta = \tan(\theta/4) / (\theta/2)`, and :math:`\tau`.
     Below a quarter angle of ``TAYLOR_THRESHOLD`` :math:`\kappa` comes from its Taylor series
-    :math:`\tfrac{1}{2} + (\theta/4)^2 / 6`, so no axis is needed and ``v = 0`` gives
-    ``[1, 0, 0, 0]`` exactly.
+    :math:`\tfrac{1}{2} + (\theta/4)^2 / 6 = \tfrac{1}{2} + \theta^2 / 96`, so no axis is
+    needed and ``v = 0`` gives ``[1, 0, 0, 0]`` exactly.
     """
-    quarter = 0.25 * sqrt(_dot(v, v))
+    theta2 = _dot(v, v)
+    quarter = 0.25 * sqrt(theta2)
     tau = tan(quarter)
     closed_form = 0.5 * tau / maximum(quarter, TAYLOR_THRESHOLD)
-    kappa = where(quarter < TAYLOR_THRESHOLD, 0.5 + quarter * quarter / 6.0, closed_form)
+    kappa = where(quarter < TAYLOR_THRESHOLD, 0.5 + theta2 / 96.0, closed_form)
     return (1.0 - tau) * (1.0 + tau), [kappa * c for c in v], tau
 
 
