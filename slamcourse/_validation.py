@@ -53,7 +53,7 @@ def as_array(value, name: str, trailing: tuple[int, ...] = (), finite: bool = Tr
         any number of leading (batch) axes may come before it.
     finite : bool, optional
         Check that every value is finite (default). A caller whose own range check fails on
-        NaN and inf anyway (a norm, :math:`\\lVert R^T R - I \rVert_F`) passes False, saving a
+        NaN and inf anyway (a norm, :math:`\\lVert R^T R - I \\rVert_F`) passes False, saving a
         pass over the data, and calls :func:`refuse_non_finite` when that check fails.
 
     Returns
