@@ -147,8 +147,11 @@ def execute_notebook(nb, folder: Path):
     from nbclient import NotebookClient
 
     nb.metadata["kernelspec"] = dict(KERNELSPEC)
+    # coalesce_streams: a cell's stdout is stored as one output, however the kernel chunked it,
+    # so that rebuilding a notebook does not rewrite outputs whose text is unchanged
     client = NotebookClient(nb, timeout=CELL_TIMEOUT, kernel_name="python3", allow_errors=True,
-                            record_timing=False, resources={"metadata": {"path": str(folder)}})
+                            record_timing=False, coalesce_streams=True,
+                            resources={"metadata": {"path": str(folder)}})
     client.execute()
     for cell in nb.cells:
         cell.metadata.pop("execution", None)
