@@ -18,6 +18,7 @@ exits 1 if anything is out of date.
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import re
 import tempfile
@@ -29,6 +30,8 @@ BEGIN = "### BEGIN SOLUTION"
 END = "### END SOLUTION"
 MARKDOWN_PLACEHOLDER = "*Your answer here.*"
 KERNELSPEC = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+WIDGET_STATE = "application/vnd.jupyter.widget-state+json"  # the notebook metadata of widgets
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"  # the output that shows a widget
 CELL_TIMEOUT = 300  # seconds a single cell may take when the build executes it
 
 _ASSIGNMENT = re.compile(r"^(\s*)([A-Za-z_]\w*(?:\s*,\s*[A-Za-z_]\w*)*)\s*=(?!=)")
@@ -158,6 +161,33 @@ def execute_notebook(nb, folder: Path):
     return nb
 
 
+def numbered_widget_models(nb) -> str:
+    """The JSON text of notebook ``nb`` with each widget model id (a random UUID) replaced by a
+    number, so that a rebuild stores the same ids and rewrites nothing that did not change.
+
+    The models are numbered in the order they are reached from the cells' widget outputs, each
+    model's references (``IPY_MODEL_<id>``, in the sorted order of its attributes) after it.
+    """
+    import nbformat
+
+    state = nb.metadata.get("widgets", {}).get(WIDGET_STATE, {}).get("state", {})
+    order = [out["data"][WIDGET_VIEW]["model_id"] for cell in nb.cells
+             for out in cell.get("outputs", []) if WIDGET_VIEW in out.get("data", {})]
+    seen = set()
+    for model_id in order:  # grows while it is read: a breadth-first walk
+        if model_id in seen or model_id not in state:
+            continue
+        seen.add(model_id)
+        attributes = json.dumps(state[model_id].get("state", {}), sort_keys=True)
+        order.extend(re.findall(r"IPY_MODEL_([0-9a-f]{32})", attributes))
+    numbered = list(dict.fromkeys(m for m in order if m in seen))
+    numbered += sorted(set(state) - seen)  # models no output refers to (none in this course)
+    text = nbformat.writes(nb)
+    for number, model_id in enumerate(numbered):
+        text = text.replace(model_id, f"{number:032x}")
+    return nbformat.writes(nbformat.reads(text, as_version=4))  # the state sorted by the new ids
+
+
 def _execute_and_write(job: tuple[str, str]) -> tuple[str, list[str]]:
     """Worker: execute the notebook given as JSON text and write it to ``path`` if clean."""
     import nbformat
@@ -166,7 +196,7 @@ def _execute_and_write(job: tuple[str, str]) -> tuple[str, list[str]]:
     nb = execute_notebook(nbformat.reads(text, as_version=4), path.parent)
     problems = notebook_problems(nb)
     if not problems:
-        write_atomically(path, nbformat.writes(nb) + "\n")
+        write_atomically(path, numbered_widget_models(nb) + "\n")
     return str(path), problems
 
 

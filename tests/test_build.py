@@ -55,6 +55,32 @@ def test_write_atomically_leaves_no_temporary(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["x.ipynb"]
 
 
+def _widget_nb(ids):
+    """A notebook showing an HBox (ids[0]) of a slider (ids[1]) and its layout (ids[2]), with the
+    widget state in the kernel's (arbitrary) order."""
+    box, slider, layout = ids
+    nb = nbformat.v4.new_notebook()
+    view = {build.WIDGET_VIEW: {"model_id": box, "version_major": 2, "version_minor": 0},
+            "text/plain": "HBox()"}
+    nb.cells = [nbformat.v4.new_code_cell("w", id="show-widget", outputs=[
+        nbformat.v4.new_output("execute_result", data=view, execution_count=1)])]
+    state = {layout: {"model_name": "LayoutModel", "state": {}},
+             slider: {"model_name": "FloatSliderModel", "state": {"layout": f"IPY_MODEL_{layout}"}},
+             box: {"model_name": "HBoxModel", "state": {"children": [f"IPY_MODEL_{slider}"]}}}
+    nb.metadata["widgets"] = {build.WIDGET_STATE: {"state": state, "version_major": 2}}
+    return nb
+
+
+def test_widget_models_are_numbered_from_the_outputs_so_rebuilds_are_identical():
+    one = build.numbered_widget_models(_widget_nb(["9f" * 16, "3a" * 16, "c4" * 16]))
+    other = build.numbered_widget_models(_widget_nb(["07" * 16, "e1" * 16, "5b" * 16]))
+    assert one == other
+    state = nbformat.reads(one, as_version=4).metadata.widgets[build.WIDGET_STATE].state
+    assert list(state) == [f"{i:032x}" for i in range(3)]  # box, slider, layout: output first
+    assert state[f"{0:032x}"].model_name == "HBoxModel"
+    assert state[f"{1:032x}"].state.layout == f"IPY_MODEL_{2:032x}"
+
+
 def test_committed_notebooks_are_up_to_date():
     """A student notebook that drifts from its solution (or stale data) fails here."""
     run = subprocess.run([sys.executable, "-m", "slamcourse", "build", "--check"],
