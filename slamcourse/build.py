@@ -173,15 +173,14 @@ def numbered_widget_models(nb) -> str:
     state = nb.metadata.get("widgets", {}).get(WIDGET_STATE, {}).get("state", {})
     order = [out["data"][WIDGET_VIEW]["model_id"] for cell in nb.cells
              for out in cell.get("outputs", []) if WIDGET_VIEW in out.get("data", {})]
-    seen = set()
+    numbered = {}  # the models reached, in order (a dict as an ordered set)
     for model_id in order:  # grows while it is read: a breadth-first walk
-        if model_id in seen or model_id not in state:
+        if model_id in numbered or model_id not in state:
             continue
-        seen.add(model_id)
+        numbered[model_id] = None
         attributes = json.dumps(state[model_id].get("state", {}), sort_keys=True)
         order.extend(re.findall(r"IPY_MODEL_([0-9a-f]{32})", attributes))
-    numbered = list(dict.fromkeys(m for m in order if m in seen))
-    numbered += sorted(set(state) - seen)  # models no output refers to (none in this course)
+    numbered = [*numbered, *sorted(set(state) - set(numbered))]  # then any no output reaches
     text = nbformat.writes(nb)
     for number, model_id in enumerate(numbered):
         text = text.replace(model_id, f"{number:032x}")
