@@ -37,20 +37,39 @@ def run(answer):
 
 def test_correct():
     assert run(right) == "Exercise 99.1: correct - double works"
+    assert (run(right).status, run(right).mistake, run(right).exercise_id) == (
+        "correct", None, "99.1")
 
 
 @pytest.mark.parametrize("answer", [..., None, placeholder])
 def test_placeholder_is_not_attempted(answer):
     assert run(answer) == "Exercise 99.1: not attempted yet - write double(v)"
+    assert run(answer).status == "not attempted"
+
+
+def test_feedback_refuses_an_unknown_status():
+    with pytest.raises(ValueError, match="status: expected one of"):
+        fw.Feedback("Exercise 99.1: fine", "99.1", "fine")
 
 
 def test_catalogued_mistake_has_its_own_diagnosis():
     line = run(lambda v: -2 * v)
     assert line == "Exercise 99.1: not yet right - the sign is flipped. Hint: no minus"
+    assert (line.status, line.mistake) == ("wrong", "the sign is flipped")
+
+
+def test_a_named_mistake_is_reported_by_its_name():
+    mistake = fw.Mistake(0, "you returned zero for every input", "scale v", name="zero")
+    unnamed = fw.Mistake(0, "you returned\nzero", "scale v")
+    assert (mistake.label, unnamed.label) == ("zero", "you returned zero")
+    with pytest.raises(fw.NotYetRight) as wrong:
+        fw.diagnose(0.0, 1.0, [mistake], "for v")
+    assert wrong.value.mistake == "zero"
 
 
 def test_unknown_wrong_answer_shows_numbers_and_default_hint():
     line = run(lambda v: v)
+    assert (line.status, line.mistake) == ("wrong", None)
     assert line.startswith("Exercise 99.1: not yet right - wrong for v: expected [2, -4, 6]")
     assert line.endswith("Hint: multiply by two")
 

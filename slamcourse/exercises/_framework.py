@@ -26,12 +26,16 @@ KINDS = ("implement", "compute", "derive", "predict")
 
 
 class NotYetRight(Exception):  # noqa: N818 (it is an outcome, not an error)
-    """The answer is wrong: ``diagnosis`` says what is wrong, ``hint`` how to get on."""
+    """The answer is wrong: ``diagnosis`` says what is wrong, ``hint`` how to get on.
 
-    def __init__(self, diagnosis: str, hint: str | None = None):
+    ``mistake`` names the catalogued :class:`Mistake` that was recognised, if any.
+    """
+
+    def __init__(self, diagnosis: str, hint: str | None = None, mistake: str | None = None):
         super().__init__(diagnosis)
         self.diagnosis = diagnosis
         self.hint = hint
+        self.mistake = mistake
 
 
 class NotAttempted(Exception):  # noqa: N818
@@ -151,11 +155,21 @@ def as_result_array(value, shape: tuple[int, ...], what: str) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Mistake:
-    """A typical wrong answer: what it would give, what to tell, and a hint."""
+    """A typical wrong answer: what it would give, what to tell, a hint, and its name.
+
+    ``name`` is the short label a teacher's class report groups answers by; without one, the
+    diagnosis is the name.
+    """
 
     value: object
     diagnosis: str
     hint: str
+    name: str | None = None
+
+    @property
+    def label(self) -> str:
+        """The name of the mistake: ``name``, or the diagnosis when it has none."""
+        return self.name or one_line(self.diagnosis)
 
 
 def close(a, b, tol: float = 1e-9) -> bool:
@@ -182,25 +196,54 @@ def diagnose(got, expected, mistakes: Sequence[Mistake], where: str, tol: float 
         return
     for mistake in mistakes:
         if close(got, mistake.value, tol):
-            raise NotYetRight(mistake.diagnosis, mistake.hint)
+            raise NotYetRight(mistake.diagnosis, mistake.hint, mistake.label)
     raise NotYetRight(f"wrong {where}: expected {fmt(expected)}, got {fmt(got)}")
 
 
-def run_check(exercise_id: str, answer) -> str:
-    """The line of feedback for ``answer`` to exercise ``exercise_id``; never raises."""
+#: What a check can say of an answer.
+STATUSES = ("correct", "not attempted", "wrong")
+
+
+class Feedback(str):
+    """The one line of feedback of a check, with what a grader needs to know about it.
+
+    It is the line itself (a ``str``: printing it prints the line), and carries
+
+    - ``exercise_id``: the exercise, ``"NN.k"``;
+    - ``status``: one of :data:`STATUSES`;
+    - ``mistake``: the name of the catalogued mistake the check recognised, else ``None``.
+    """
+
+    exercise_id: str
+    status: str
+    mistake: str | None
+
+    def __new__(cls, line: str, exercise_id: str, status: str, mistake: str | None = None):
+        if status not in STATUSES:
+            raise ValueError(f"status: expected one of {STATUSES}, got {status!r}")
+        feedback = super().__new__(cls, line)
+        feedback.exercise_id, feedback.status, feedback.mistake = exercise_id, status, mistake
+        return feedback
+
+
+def run_check(exercise_id: str, answer) -> Feedback:
+    """The :class:`Feedback` on ``answer`` to exercise ``exercise_id``; never raises."""
     prefix = f"Exercise {exercise_id}:"
     ex = REGISTRY.get(exercise_id)
     if ex is None:
         known = ", ".join(sorted(REGISTRY)) or "none loaded"
-        return f"{prefix} not yet right - there is no exercise {exercise_id}. Hint: known: {known}"
+        return Feedback(f"{prefix} not yet right - there is no exercise {exercise_id}. "
+                        f"Hint: known: {known}", exercise_id, "wrong")
     try:
         ex.check(answer if callable(answer) else copy.deepcopy(answer))
     except NotAttempted:
-        return f"{prefix} not attempted yet - {ex.todo}"
+        return Feedback(f"{prefix} not attempted yet - {ex.todo}", exercise_id, "not attempted")
     except NotYetRight as wrong:
         hint = wrong.hint or ex.hint
-        return f"{prefix} not yet right - {one_line(wrong.diagnosis)}. Hint: {one_line(hint)}"
+        return Feedback(f"{prefix} not yet right - {one_line(wrong.diagnosis)}. "
+                        f"Hint: {one_line(hint)}", exercise_id, "wrong", wrong.mistake)
     except Exception as exc:  # noqa: BLE001 (the check must never raise at the student)
-        return (f"{prefix} not yet right - the check could not use your answer "
-                f"({type(exc).__name__}: {one_line(exc)}). Hint: {ex.hint}")
-    return f"{prefix} correct - {ex.verified}"
+        return Feedback(f"{prefix} not yet right - the check could not use your answer "
+                        f"({type(exc).__name__}: {one_line(exc)}). Hint: {ex.hint}",
+                        exercise_id, "wrong")
+    return Feedback(f"{prefix} correct - {ex.verified}", exercise_id, "correct")
