@@ -11,7 +11,7 @@ In a notebook::
     from slamcourse.envcheck import check_environment
     check_environment()
 
-prints ``all 10 packages present and recent enough``, or one line per problem and what to do.
+prints ``all 11 packages present and recent enough``, or one line per problem and what to do.
 From a shell, ``python -m slamcourse.envcheck`` prints the same and exits 1 if something is wrong.
 """
 
@@ -34,6 +34,7 @@ MINIMUM_VERSIONS = {
     "hypothesis": "6.173",
     "scipy": "1.17",
     "mpmath": "1.3",
+    "threadpoolctl": "3.8",
 }
 
 #: Lowest Python the course runs on (``requires-python`` in pyproject.toml).

@@ -11,7 +11,7 @@ from slamcourse import envcheck
 
 ENVIRONMENT_TXT = Path(__file__).resolve().parent.parent / "environment.txt"
 COURSE_PACKAGES = ["jupyterlab", "numpy", "matplotlib", "sympy", "nbval", "ipywidgets", "pytest",
-                   "hypothesis", "scipy", "mpmath"]
+                   "hypothesis", "scipy", "mpmath", "threadpoolctl"]
 
 
 def pins():
@@ -84,7 +84,7 @@ def test_report_of_problems_ends_with_the_fix():
 
 def test_this_environment_passes(capsys):
     envcheck.check_environment()
-    assert capsys.readouterr().out == "all 10 packages present and recent enough\n"
+    assert capsys.readouterr().out == "all 11 packages present and recent enough\n"
 
 
 def test_main_exit_code_follows_problems(monkeypatch, capsys):
@@ -99,4 +99,4 @@ def test_main_exit_code_follows_problems(monkeypatch, capsys):
 def test_command_line():
     run = subprocess.run([sys.executable, "-m", "slamcourse.envcheck"], capture_output=True,
                          text=True)
-    assert (run.returncode, run.stdout) == (0, "all 10 packages present and recent enough\n")
+    assert (run.returncode, run.stdout) == (0, "all 11 packages present and recent enough\n")
