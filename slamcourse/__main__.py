@@ -1,5 +1,5 @@
-"""``python -m slamcourse``: see :mod:`slamcourse.cli`."""
+"""``python -m slamcourse``: see :mod:`slamcourse.course.cli`."""
 
-from .cli import main
+from .course.cli import main
 
 raise SystemExit(main())

@@ -6,8 +6,10 @@ On the command line::
     python -m slamcourse convert quat 0.7071068 0 0 0.7071068 --json
     python -m slamcourse convert matrix 0 -1 0  1 0 0  0 0 1
 
-and in notebook 07 as a widget, :func:`calculator_widget`. Both are thin layers over one pure
-function, :func:`convert` ``(form, numbers, degrees) -> dict``, which the tests check directly.
+(the parser is in :mod:`slamcourse.course.cli`) and in notebook 07 as a widget
+(:func:`slamcourse.viz.calculator.calculator_widget`). Both are thin layers over one pure
+function, :func:`convert` ``(form, numbers, degrees) -> dict``, which the tests check directly,
+and its printed forms :func:`format_text` and :func:`format_json`.
 
 The forms of input (:data:`FORMS`):
 
@@ -40,10 +42,7 @@ axis with a non-zero angle, and a matrix that is not a rotation within :data:`MA
 
 from __future__ import annotations
 
-import argparse
-import functools
 import json
-import sys
 import warnings
 
 import numpy as np
@@ -331,98 +330,3 @@ def format_text(result: dict) -> str:
 def format_json(result: dict) -> str:
     """The result of :func:`convert` as JSON (full float64 precision)."""
     return json.dumps(result, indent=2, ensure_ascii=False)
-
-
-# --- command line ---------------------------------------------------------------------------
-
-#: Options also recognised after the numbers (they are collected with the numbers, so that a
-#: negative number such as ``-30`` is never mistaken for an option).
-_TRAILING_FLAGS = {"--json": "json", "--radians": "radians"}
-
-
-def _run(args, parser) -> int:
-    """``python -m slamcourse convert``: print every representation; 0, or 2 on bad input."""
-    numbers = []
-    for token in args.numbers:
-        if token in ("-h", "--help"):
-            parser.print_help()
-            return 0
-        if token in _TRAILING_FLAGS:
-            setattr(args, _TRAILING_FLAGS[token], True)
-        else:
-            numbers.append(token)
-    try:
-        if args.form is None:
-            raise ConversionError(f"give a form and its numbers, e.g. `slamcourse convert "
-                                  f"euler-zyx -30 20 10`; forms: {', '.join(FORMS)}")
-        result = convert(args.form, numbers, degrees=not args.radians)
-    except ConversionError as exc:
-        print(f"slamcourse convert: error: {exc}", file=sys.stderr)
-        return 2
-    print(format_json(result) if args.json else format_text(result))
-    return 0
-
-
-def add_command(subparsers) -> None:
-    """Register ``convert`` with the command line."""
-    forms = "\n".join(f"  {name} {numbers}\n      {what}"
-                      for name, (numbers, what) in FORMS.items())
-    p = subparsers.add_parser(
-        "convert", help="convert a rotation between all its representations",
-        description="Print every representation of one rotation: matrix, rotation vector, axis "
-                    "and angle, Z-Y-X Euler angles, quaternion in both orders.",
-        epilog=f"forms:\n{forms}\n\nexamples:\n  slamcourse convert euler-zyx -30 20 10\n"
-               "  slamcourse convert quat-xyzw 0 0 0.3826834 0.9238795 --json\n"
-               f"A matrix is accepted within ||R^T R - I|| <= {MATRIX_TOLERANCE:g} (then replaced "
-               "by the nearest rotation, with a note) and refused beyond. Bad input: one line on "
-               "stderr, exit code 2.",
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
-    p.add_argument("--json", action="store_true", help="print JSON (full precision) for scripts")
-    p.add_argument("--radians", action="store_true",
-                   help="angles of axis-angle and euler-zyx in radians (default: degrees)")
-    p.add_argument("form", nargs="?", metavar="FORM", help=f"one of: {', '.join(FORMS)}")
-    p.add_argument("numbers", nargs=argparse.REMAINDER, metavar="NUMBER",
-                   help="the numbers of the form; negative numbers such as -30 need no quoting")
-    p.set_defaults(func=functools.partial(_run, parser=p))
-
-
-# --- the notebook widget --------------------------------------------------------------------
-
-
-def calculator_widget(form: str = "euler-zyx", numbers: str = "-30 20 10", degrees: bool = True):
-    """The calculator as an ipywidgets widget: pick a form, type the numbers, read the rest.
-
-    Every change of the form, the numbers or the angle unit reruns :func:`convert` and shows
-    :func:`format_text`, or the reason the input was refused.
-
-    Returns
-    -------
-    ipywidgets.VBox
-        Children: a row with the form (Dropdown), the unit (Checkbox) and the numbers the form
-        takes (HTML); the numbers (Text); the result (HTML).
-    """
-    import html
-
-    import ipywidgets as widgets
-
-    form_box = widgets.Dropdown(options=list(FORMS), value=form, description="form")
-    degrees_box = widgets.Checkbox(value=degrees, description="angles in degrees")
-    expects = widgets.HTML()
-    numbers_box = widgets.Text(value=numbers, description="numbers",
-                               layout=widgets.Layout(width="60%"))
-    result = widgets.HTML()
-
-    def refresh(_change=None):
-        expects.value = f"<code>{form_box.value} {FORMS[form_box.value][0]}</code>"
-        try:
-            result_dict = convert(form_box.value, numbers_box.value, degrees=degrees_box.value)
-            text = format_text(result_dict)
-        except ConversionError as exc:
-            text = f"refused: {exc}"
-        result.value = f"<pre>{html.escape(text)}</pre>"
-
-    for box in (form_box, numbers_box, degrees_box):
-        box.observe(refresh, names="value")
-    refresh()
-    return widgets.VBox([widgets.HBox([form_box, degrees_box, expects]), numbers_box, result])

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import pytest
 
-from slamcourse.start import start
+from slamcourse.course.start import start
 
 CHROMIUM = Path("/usr/bin/chromium")
 NOTEBOOK = "04_euler_angles_gimbal_lock.ipynb"

@@ -1,17 +1,10 @@
-"""The conversion calculator, ``python -m slamcourse convert``: the pure function, the command
-line and the notebook widget.
+"""The conversion calculator's pure function and its printed forms (``slamcourse.convert``).
 
 Oracles: scipy's ``Rotation`` for every form (it never sees slamcourse's numbers), and the
-internal consistency of one rotation given in all six forms. The command line is tested through
-a parser built with ``slamcourse.convert.add_command`` (what ``slamcourse.cli`` does for every
-module in its ``COMMAND_MODULES``) and, end to end, in a subprocess.
+internal consistency of one rotation given in all six forms. The command line is tested in
+``tests/course/test_cli.py``, the notebook widget in ``tests/viz/test_calculator.py``.
 """
 
-import argparse
-import html
-import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -207,128 +200,3 @@ def test_text_output_has_every_form():
                   "quaternion [x, y, z, w]:"):
         assert sum(line.startswith(label) for line in lines) == 1, label
     assert "-0.000000" not in cv.format_text(cv.convert("rotvec", [0, 0, np.pi / 2]))
-
-
-# --- the command line -------------------------------------------------------------------------
-
-
-def run_cli(argv, capsys):
-    """Parse and run ``slamcourse ARGV`` with a parser that has the convert command."""
-    parser = argparse.ArgumentParser(prog="slamcourse")
-    cv.add_command(parser.add_subparsers(dest="command"))
-    args = parser.parse_args(argv)
-    code = args.func(args)
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def test_cli_negative_numbers_and_options_after_them(capsys):
-    code, out, err = run_cli(["convert", "euler-zyx", "-30", "20", "10", "--json"], capsys)
-    assert (code, err) == (0, "")
-    assert_is(json.loads(out), ROTATION)
-    code, out, _ = run_cli(["convert", "--radians", "euler-zyx", "-0.5235987755982988",
-                            "0.3490658503988659", ".17453292519943295"], capsys)
-    assert code == 0 and "yaw -30.000000, pitch 20.000000, roll 10.000000" in out
-    code, out, _ = run_cli(["convert", "rotvec", "-1e-3", "-.5", "2", "--radians"], capsys)
-    assert code == 0 and "rotation vector (rad):   [-0.001000000, -0.500000000, 2.000000000]" in out
-
-
-def test_cli_json_matches_the_pure_function(capsys):
-    code, out, _ = run_cli(["convert", "quat-xyzw", "0", "0", "0.3826834", "0.9238795", "--json"],
-                           capsys)
-    assert code == 0
-    assert json.loads(out) == cv.convert("quat-xyzw", ["0", "0", "0.3826834", "0.9238795"])
-
-
-def test_cli_text(capsys):
-    code, out, err = run_cli(["convert", "matrix", "0", "-1", "0", "1", "0", "0", "0", "0", "1"],
-                             capsys)
-    assert (code, err) == (0, "")
-    assert "Euler Z-Y-X (deg):       yaw 90.000000, pitch 0.000000, roll 0.000000" in out
-
-
-@pytest.mark.parametrize("argv", [
-    ["convert"],
-    ["convert", "quat", "1", "0", "0"],
-    ["convert", "rotvec", "1", "x", "2"],
-    ["convert", "quat", "0", "0", "0", "0"],
-    ["convert", "matrix", "0.71", "-0.71", "0", "0.71", "0.71", "0", "0", "0", "1"],
-    ["convert", "matrix", "1", "0", "0", "0", "1", "0", "0", "0", "-1"],
-    ["convert", "axis-angle", "0", "0", "0", "-30"],
-    ["convert", "spin", "1"],
-])
-def test_cli_refusals_are_one_line_on_stderr_and_exit_2(argv, capsys):
-    code, out, err = run_cli(argv, capsys)
-    assert code == 2
-    assert out == ""
-    assert err.count("\n") == 1 and err.startswith("slamcourse convert: error: ")
-
-
-def test_cli_help_lists_the_forms(capsys):
-    code, out, _ = run_cli(["convert", "quat", "-h"], capsys)
-    assert code == 0
-    for form in cv.FORMS:
-        assert form in out
-    with pytest.raises(SystemExit) as info:
-        run_cli(["convert", "--help"], capsys)
-    assert info.value.code == 0 and "negative numbers" in capsys.readouterr().out
-
-
-def test_cli_unknown_option_is_an_argparse_error_with_exit_2(capsys):
-    with pytest.raises(SystemExit) as info:
-        run_cli(["convert", "--degrees", "quat", "1", "0", "0", "0"], capsys)
-    assert info.value.code == 2
-
-
-# --- end to end: python -m slamcourse convert (needs "convert" in cli.COMMAND_MODULES) --------
-
-
-def test_cli_main_runs_convert_once_registered(monkeypatch, capsys):
-    from slamcourse import cli
-
-    monkeypatch.setattr(cli, "COMMAND_MODULES", tuple(dict.fromkeys((*cli.COMMAND_MODULES,
-                                                                     "convert"))))
-    assert cli.main(["convert", "euler-zyx", "-30", "20", "10", "--json"]) == 0
-    assert_is(json.loads(capsys.readouterr().out), ROTATION)
-    assert cli.main(["convert", "matrix", "1", "0", "0", "0", "1", "0", "0", "0", "-1"]) == 2
-    out, err = capsys.readouterr()
-    assert out == "" and err.count("\n") == 1
-
-
-def slamcourse_command(*args):
-    return subprocess.run([sys.executable, "-m", "slamcourse", "convert", *args],
-                          capture_output=True, text=True, timeout=120)
-
-
-def test_python_m_slamcourse_convert():
-    done = slamcourse_command("euler-zyx", "-30", "20", "10", "--json")
-    assert done.returncode == 0, done.stderr
-    assert_is(json.loads(done.stdout), ROTATION)
-    refused = slamcourse_command("quat", "0", "0", "0", "0")
-    assert refused.returncode == 2
-    assert refused.stdout == ""
-    assert refused.stderr == "slamcourse convert: error: the quaternion is zero: it has no " \
-                             "direction, so it is no rotation\n"
-
-
-# --- the notebook widget ----------------------------------------------------------------------
-
-
-def test_widget_shows_the_calculator_and_updates():
-    box = cv.calculator_widget()
-    form_box, degrees_box, expects = box.children[0].children
-    numbers_box, result = box.children[1:]
-    shown = html.unescape(result.value)
-    assert shown == f"<pre>{cv.format_text(cv.convert('euler-zyx', '-30 20 10'))}</pre>"
-    assert expects.value == "<code>euler-zyx YAW PITCH ROLL</code>"
-    numbers_box.value = "0 0 0 0"
-    form_box.value = "quat"
-    assert "refused: the quaternion is zero" in result.value
-    assert expects.value == "<code>quat W X Y Z</code>"
-    numbers_box.value = "0, 0, 0.7071068, 0.7071068"
-    form_box.value = "quat-xyzw"
-    assert "yaw 90.000000" in result.value
-    degrees_box.value = False
-    form_box.value = "euler-zyx"
-    numbers_box.value = "1.5707963267948966 0 0"
-    assert "yaw 90.000000" in result.value

@@ -50,4 +50,4 @@ def test_notebook_is_clean(path):
 def test_first_cell_is_setup(path):
     nb = json.loads(path.read_text(encoding="utf-8"))
     first = next(c for c in nb["cells"] if c["cell_type"] == "code")
-    assert "".join(first["source"]) == "from slamcourse.notebook import setup; rng = setup()"
+    assert "".join(first["source"]) == "from slamcourse.course.notebook import setup; rng = setup()"

@@ -12,7 +12,7 @@ import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .build import course_root
+from .files import course_root
 
 
 @dataclass
@@ -52,23 +52,3 @@ def start(work_dir: Path, root: Path | None = None) -> StartReport:
         shutil.copy2(root / rel, target)
         report.copied.append(target)
     return report
-
-
-def _run(args) -> int:
-    """Print what ``start`` copied and skipped."""
-    work_dir = Path(args.dir)
-    report = start(work_dir)
-    for path in report.copied:
-        print(f"copied  {path}")
-    for path in report.skipped:
-        print(f"skipped {path} (exists: your version is kept)")
-    print(f"{len(report.copied)} copied, {len(report.skipped)} kept. "
-          f"Open the course with: python -m jupyter lab {work_dir / '00_start_here.ipynb'}")
-    return 0
-
-
-def add_command(subparsers) -> None:
-    """Register ``start`` with the command line."""
-    p = subparsers.add_parser("start", help="copy the student notebooks into your work folder")
-    p.add_argument("dir", help="your work folder (created if needed)")
-    p.set_defaults(func=_run)

@@ -19,7 +19,7 @@ import sympy as sp  # noqa: E402
 
 import slamcourse as sc  # noqa: E402
 from slamcourse import symbolic as sym  # noqa: E402
-from slamcourse.gimbal import (  # noqa: E402
+from slamcourse.viz.gimbal import (  # noqa: E402
     GimbalView,
     euler_zyx_jacobian,
     gimbal_png,

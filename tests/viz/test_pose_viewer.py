@@ -1,4 +1,4 @@
-"""Tests of slamcourse.pose_viewer: the pure readout against scipy, the drawing, and the widget."""
+"""Tests of slamcourse.viz.pose_viewer: the pure readout against scipy, the drawing, the widget."""
 
 import matplotlib
 
@@ -11,8 +11,8 @@ from hypothesis import given  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 from scipy.spatial.transform import Rotation  # noqa: E402
 
-from slamcourse import plot  # noqa: E402
-from slamcourse.pose_viewer import (  # noqa: E402
+from slamcourse.viz import plot  # noqa: E402
+from slamcourse.viz.pose_viewer import (  # noqa: E402
     SLIDER_LIMITS,
     VIEW_LIMIT,
     PoseView,

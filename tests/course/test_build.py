@@ -6,7 +6,7 @@ import sys
 import nbformat
 import pytest
 
-from slamcourse import build
+from slamcourse.course import build, files
 
 
 def test_top_level_answer_becomes_placeholder():
@@ -50,7 +50,7 @@ def test_student_version_records_hash_and_detects_edits():
 
 def test_write_atomically_leaves_no_temporary(tmp_path):
     target = tmp_path / "x.ipynb"
-    build.write_atomically(target, "hello")
+    files.write_atomically(target, "hello")
     assert target.read_text() == "hello"
     assert [p.name for p in tmp_path.iterdir()] == ["x.ipynb"]
 

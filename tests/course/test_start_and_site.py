@@ -8,7 +8,7 @@ from pathlib import Path
 
 import nbformat
 
-from slamcourse import build, site, start
+from slamcourse.course import build, site, start
 
 NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
 

@@ -7,7 +7,7 @@ columns of ``R`` are the frame's axes and ``t`` its origin, both in the coordina
 being drawn in (``T_world_body`` draws the body frame in a world-frame plot).
 
 Everything here is deterministic, and matplotlib is imported only inside the functions that need
-it, so ``import slamcourse`` and ``import slamcourse.plot`` never load matplotlib. Pass ``ax``
+it, so ``import slamcourse`` and ``import slamcourse.viz.plot`` never load matplotlib. Pass ``ax``
 from :func:`new_3d_axes` / :func:`new_2d_axes` or from ``fig.add_subplot(projection="3d")``.
 """
 
@@ -15,8 +15,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_array, check_positive
-from .rotation import rotx, roty, rotz
+from .._validation import as_array, check_positive
+from ..rotation import rotx, roty, rotz
 
 #: Colours of a frame's x, y and z axes.
 AXIS_COLORS = ("red", "green", "blue")

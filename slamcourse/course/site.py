@@ -12,7 +12,8 @@ import html
 import re
 from pathlib import Path
 
-from .build import course_root, write_atomically
+from .files import course_root, write_atomically
+from .progress import progress
 
 _NOTEBOOK_LINK = re.compile(r'href="((?:\.\./|\./)?(?:solutions/)?\d\d_[\w-]+)\.ipynb(#[^"]*)?"')
 
@@ -53,7 +54,8 @@ def build_site(out_dir: Path, solutions: bool = False, root: Path | None = None)
     exporter = HTMLExporter(template_name="lab")
     out_dir.mkdir(parents=True, exist_ok=True)
     entries, pages = [], []
-    for path in sorted(source.glob("[0-9][0-9]_*.ipynb")):
+    paths = sorted(source.glob("[0-9][0-9]_*.ipynb"))
+    for path in progress(paths, len(paths), "site", lambda p: p.name):
         nb = nbformat.read(path, as_version=4)
         body, _ = exporter.from_notebook_node(nb, resources={"metadata": {"name": path.stem}})
         page = out_dir / f"{path.stem}.html"
@@ -63,19 +65,3 @@ def build_site(out_dir: Path, solutions: bool = False, root: Path | None = None)
     index = out_dir / "index.html"
     write_atomically(index, index_page(entries))
     return [index, *pages]
-
-
-def _run(args) -> int:
-    """Build the site and say where it is."""
-    pages = build_site(Path(args.dir), solutions=args.solutions)
-    print(f"wrote {len(pages)} pages to {args.dir}; open {Path(args.dir) / 'index.html'}")
-    return 0
-
-
-def add_command(subparsers) -> None:
-    """Register ``site`` with the command line."""
-    p = subparsers.add_parser("site", help="build a static HTML version of the course")
-    p.add_argument("dir", help="output folder for the HTML pages")
-    p.add_argument("--solutions", action="store_true",
-                   help="publish the solved notebooks instead of the student versions")
-    p.set_defaults(func=_run)

@@ -8,11 +8,12 @@ release of a pinned version, and anything newer, is fine.
 
 In a notebook::
 
-    from slamcourse.envcheck import check_environment
+    from slamcourse.course.envcheck import check_environment
     check_environment()
 
 prints ``all 10 packages present and recent enough``, or one line per problem and what to do.
-From a shell, ``python -m slamcourse.envcheck`` prints the same and exits 1 if something is wrong.
+From a shell, ``python -m slamcourse.course.envcheck`` prints the same and exits 1 if something
+is wrong.
 """
 
 from __future__ import annotations
@@ -144,7 +145,7 @@ def check_environment() -> None:
 
 
 def main() -> int:
-    """``python -m slamcourse.envcheck``: print the check; exit 0 if all is well, else 1."""
+    """``python -m slamcourse.course.envcheck``: print the check; exit 0 if all is well, else 1."""
     return 1 if _print_report() else 0
 
 

@@ -1,7 +1,7 @@
 r"""The interactive gimbal of notebook 04: three sliders drive a Z-Y-X gimbal and a live readout.
 
 :func:`gimbal_widget` returns an ipywidgets layout: sliders for yaw, pitch and roll in degrees,
-beside them the 3D drawing of :func:`slamcourse.plot.plot_gimbal` and a readout of
+beside them the 3D drawing of :func:`slamcourse.viz.plot.plot_gimbal` and a readout of
 
 - the matrix :math:`R = R_z(\text{yaw}) R_y(\text{pitch}) R_x(\text{roll})`,
 - the rank and the smallest singular value of the Jacobian of (yaw, pitch, roll) -> R
@@ -22,10 +22,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import as_array, check_positive
-from .euler import euler_zyx_to_matrix
-from .rotation import rotx, roty, rotz
-from .skew import hat
+from .._validation import as_array, check_positive
+from ..euler import euler_zyx_to_matrix
+from ..rotation import rotx, roty, rotz
+from ..skew import hat
 from .widgets import Slider, SliderView, figure_png
 
 #: How close to pitch = ±90° the readout warns of gimbal lock (radians, = 1°).
@@ -177,7 +177,7 @@ def readout_html(readout: GimbalReadout) -> str:
 
 
 def gimbal_png(yaw, pitch, roll, size=4.8, dpi=80) -> bytes:
-    """A PNG of :func:`slamcourse.plot.plot_gimbal` at (yaw, pitch, roll) in radians."""
+    """A PNG of :func:`slamcourse.viz.plot.plot_gimbal` at (yaw, pitch, roll) in radians."""
     from .plot import plot_gimbal
 
     def draw(ax):

@@ -26,9 +26,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import as_array, check_positive
-from .convert import convert
-from .transform import make_transform
+from .._validation import as_array, check_positive
+from ..convert import convert
+from ..transform import make_transform
 from .widgets import Slider, SliderView, figure_png
 
 #: Slider limits: angles in degrees (yaw, roll in [-180, 180], pitch in [-90, 90]), x, y, z in
@@ -182,7 +182,7 @@ def draw_pose(ax, T, body_length=0.8, limit=VIEW_LIMIT):
     -------
     dict
         ``"world"`` and ``"body"``: the x, y, z axis lines of each frame (as
-        :func:`slamcourse.plot.plot_frame`); ``"translation"``: the arrow.
+        :func:`slamcourse.viz.plot.plot_frame`); ``"translation"``: the arrow.
     """
     from .plot import plot_frame, plot_path, plot_vector
 

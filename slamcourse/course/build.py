@@ -12,7 +12,8 @@ both sets top to bottom in a fresh kernel, storing the outputs. A student notebo
 edited after it was generated (its sources no longer hash to what the build recorded in its
 metadata) is left alone unless ``--force``. Every file is written whole, through a temporary file
 and a rename, and nothing outside ``notebooks/`` is touched. ``build --check`` writes nothing and
-exits 1 if anything is out of date.
+exits 1 if anything is out of date. While it runs it reports each notebook as it finishes
+(:mod:`~slamcourse.course.progress`, on stderr).
 """
 
 from __future__ import annotations
@@ -22,9 +23,12 @@ import json
 import os
 import re
 import tempfile
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from .files import course_root, write_atomically
+from .progress import progress
 
 BEGIN = "### BEGIN SOLUTION"
 END = "### END SOLUTION"
@@ -35,11 +39,6 @@ WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"  # the output that show
 CELL_TIMEOUT = 300  # seconds a single cell may take when the build executes it
 
 _ASSIGNMENT = re.compile(r"^(\s*)([A-Za-z_]\w*(?:\s*,\s*[A-Za-z_]\w*)*)\s*=(?!=)")
-
-
-def course_root() -> Path:
-    """The ``notebooks/`` folder of the checkout this package is installed from."""
-    return Path(__file__).resolve().parent.parent / "notebooks"
 
 
 # --- one source, two versions ---------------------------------------------------------------
@@ -118,18 +117,6 @@ def was_edited(nb) -> bool:
 
 
 # --- execution and safe writing -------------------------------------------------------------
-
-
-def write_atomically(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same folder and a rename."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def notebook_problems(nb) -> list[str]:
@@ -226,7 +213,7 @@ def solution_paths(root: Path, only: list[str] | None = None) -> list[Path]:
 
 def _data_files() -> dict[str, str]:
     """The generated course data files: name in ``notebooks/data`` -> text, from their writers."""
-    from .trajectory import write_sample_trajectory
+    from ..trajectory import write_sample_trajectory
 
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "sample_trajectory.txt"
@@ -288,47 +275,21 @@ def build(root: Path | None = None, only: list[str] | None = None, force: bool =
                 report.left_alone.append(f"{student_path}: edited after it was generated")
                 continue
         work.append((str(student_path), nbformat.writes(student_version(solution))))
+    results = {}
     with ProcessPoolExecutor(max_workers=jobs or min(len(work), os.cpu_count() or 1) or 1) as pool:
-        for path, problems in pool.map(_execute_and_write, work):
-            if problems:
-                report.failed.extend(f"{path}: {p}" for p in problems)
-            else:
-                report.written.append(path)
+        futures = {pool.submit(_execute_and_write, job): job[0] for job in work}
+        done = progress(as_completed(futures), len(futures), "build",
+                        lambda future: _short_name(Path(futures[future]), root))
+        for future in done:
+            results[futures[future]] = future.result()[1]
+    for path, _ in work:  # the report in course order, whatever order the notebooks finished in
+        if results[path]:
+            report.failed.extend(f"{path}: {p}" for p in results[path])
+        else:
+            report.written.append(path)
     return report
 
 
-# --- command line ---------------------------------------------------------------------------
-
-
-def _run(args) -> int:
-    """``python -m slamcourse build``: print what happened; exit 0 if all is well."""
-    import sys
-
-    if args.check:
-        report = check()
-        for line in report.out_of_date:
-            print(f"out of date: {line}")
-        print("notebooks are up to date" if report.ok
-              else "run `python -m slamcourse build` to regenerate them")
-        return 0 if report.ok else 1
-    report = build(only=args.only, force=args.force, jobs=args.jobs)
-    for line in report.written:
-        print(f"wrote {line}")
-    for line in report.left_alone:
-        print(f"left alone {line} (use --force to overwrite it)")
-    for line in report.failed:
-        print(f"FAILED {line}", file=sys.stderr)
-    return 0 if report.ok else 1
-
-
-def add_command(subparsers) -> None:
-    """Register ``build`` with the command line."""
-    p = subparsers.add_parser("build", help="generate the student notebooks, execute them all")
-    p.add_argument("--check", action="store_true",
-                   help="write nothing; exit 1 if a notebook or data file is out of date")
-    p.add_argument("--force", action="store_true",
-                   help="also overwrite student notebooks that were edited after generation")
-    p.add_argument("--only", nargs="+", metavar="NN",
-                   help="only the notebooks whose names start with these prefixes, e.g. 03")
-    p.add_argument("--jobs", type=int, default=None, help="how many notebooks run at once")
-    p.set_defaults(func=_run)
+def _short_name(path: Path, root: Path) -> str:
+    """``03_name.ipynb`` or ``solutions/03_name.ipynb``: a notebook's path in ``root``."""
+    return path.relative_to(root).as_posix()

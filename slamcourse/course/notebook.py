@@ -1,4 +1,5 @@
-"""The first cell of every notebook: ``from slamcourse.notebook import setup; rng = setup()``.
+"""The first cell of every notebook:
+``from slamcourse.course.notebook import setup; rng = setup()``.
 
 It makes every stored output reproducible, so that nbval can compare a fresh run with the
 committed notebook in strict mode: figures inline as PNG of fixed size and resolution, numpy

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from slamcourse import envcheck
+from slamcourse.course import envcheck
 
 ENVIRONMENT_TXT = Path(__file__).resolve().parent.parent / "environment.txt"
 COURSE_PACKAGES = ["jupyterlab", "numpy", "matplotlib", "sympy", "nbval", "ipywidgets", "pytest",
@@ -97,6 +97,6 @@ def test_main_exit_code_follows_problems(monkeypatch, capsys):
 
 
 def test_command_line():
-    run = subprocess.run([sys.executable, "-m", "slamcourse.envcheck"], capture_output=True,
+    run = subprocess.run([sys.executable, "-m", "slamcourse.course.envcheck"], capture_output=True,
                          text=True)
     assert (run.returncode, run.stdout) == (0, "all 10 packages present and recent enough\n")

@@ -1,4 +1,4 @@
-"""Tests of slamcourse.plot: each helper draws what its docstring says (inspected artists)."""
+"""Tests of slamcourse.viz.plot: each helper draws what its docstring says (inspected artists)."""
 
 import io
 import subprocess
@@ -15,7 +15,7 @@ import pytest  # noqa: E402
 from matplotlib.colors import to_rgb  # noqa: E402
 from scipy.spatial.transform import Rotation  # noqa: E402
 
-from slamcourse import plot  # noqa: E402
+from slamcourse.viz import plot  # noqa: E402
 
 RGB = [(1.0, 0.0, 0.0), to_rgb("green"), (0.0, 0.0, 1.0)]
 
@@ -62,7 +62,7 @@ def helix_poses(n):
 
 
 def test_import_slamcourse_does_not_load_matplotlib():
-    code = "import sys, slamcourse, slamcourse.plot; print('matplotlib' in sys.modules)"
+    code = "import sys, slamcourse, slamcourse.viz.plot; print('matplotlib' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
 

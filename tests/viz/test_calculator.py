@@ -1,0 +1,27 @@
+"""The calculator widget of notebook 07 (``slamcourse.viz.calculator``): it shows what the
+command line prints, and it updates on every change."""
+
+import html
+
+from slamcourse import convert as cv
+from slamcourse.viz.calculator import calculator_widget
+
+
+def test_widget_shows_the_calculator_and_updates():
+    box = calculator_widget()
+    form_box, degrees_box, expects = box.children[0].children
+    numbers_box, result = box.children[1:]
+    shown = html.unescape(result.value)
+    assert shown == f"<pre>{cv.format_text(cv.convert('euler-zyx', '-30 20 10'))}</pre>"
+    assert expects.value == "<code>euler-zyx YAW PITCH ROLL</code>"
+    numbers_box.value = "0 0 0 0"
+    form_box.value = "quat"
+    assert "refused: the quaternion is zero" in result.value
+    assert expects.value == "<code>quat W X Y Z</code>"
+    numbers_box.value = "0, 0, 0.7071068, 0.7071068"
+    form_box.value = "quat-xyzw"
+    assert "yaw 90.000000" in result.value
+    degrees_box.value = False
+    form_box.value = "euler-zyx"
+    numbers_box.value = "1.5707963267948966 0 0"
+    assert "yaw 90.000000" in result.value
