@@ -13,6 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .files import course_root
+
 #: Digits numpy prints in the notebooks.
 PRINT_PRECISION = 6
 
@@ -73,14 +75,21 @@ def _setup_sympy() -> None:
 
 
 def data_path(name: str) -> Path:
-    """Path of a course data file, from a notebook in ``notebooks/`` or in ``notebooks/solutions/``.
+    """Path of a course data file, found from any working directory.
+
+    Looked up, in this order, in ``./data`` (a notebook in ``notebooks/`` or in a student's work
+    folder), ``../data`` (a notebook in ``notebooks/solutions/``) and the ``notebooks/data``
+    folder of the checkout the package is installed from (a kernel or script started
+    elsewhere, e.g. from the repository root).
 
     Raises
     ------
     FileNotFoundError
-        If neither ``data/NAME`` nor ``../data/NAME`` exists from the current folder.
+        If none of these folders has the file; the message lists where it looked.
     """
-    for folder in (Path("data"), Path("..") / "data"):
+    folders = (Path("data"), Path("..") / "data", course_root() / "data")
+    for folder in folders:
         if (folder / name).is_file():
             return folder / name
-    raise FileNotFoundError(f"course data file {name!r} not found in ./data or ../data")
+    searched = ", ".join(str(folder) for folder in folders)
+    raise FileNotFoundError(f"course data file {name!r} not found in {searched}")

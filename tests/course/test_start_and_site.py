@@ -10,7 +10,7 @@ import nbformat
 
 from slamcourse.course import build, site, start
 
-NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
+NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 
 
 def _fake_course(root: Path) -> Path:
@@ -93,3 +93,12 @@ def test_site_has_every_page_and_every_internal_link_resolves(tmp_path):
             assert "mathjax" in text.lower(), f"{page.name} does not load MathJax"
     index = (tmp_path / "index.html").read_text()
     assert index.index("00_start_here.html") < index.index("01_points_vectors_frames.html")
+
+
+def test_start_works_with_spaces_and_non_ascii_in_the_path(tmp_path):
+    work = tmp_path / "my work" / "学习 Åsa"
+    run = subprocess.run([sys.executable, "-m", "slamcourse", "start", str(work)],
+                         check=True, capture_output=True, text=True, encoding="utf-8")
+    assert (work / "00_start_here.ipynb").is_file()
+    assert (work / "data" / "sample_trajectory.txt").is_file()
+    assert "copied" in run.stdout
