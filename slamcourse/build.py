@@ -6,6 +6,7 @@ answers sit between a ``### BEGIN SOLUTION`` and a ``### END SOLUTION`` line. Th
 that keeps it runnable (``name = ...`` for an answer assigned at top level, ``a, b = ..., ...``
 for a tuple, ``...`` inside a
 function body, a prompt in markdown), and the exercise checks then report "not attempted yet".
+A cell tagged ``solution-only`` (the "why this works" after an answer) is left out.
 
 ``build`` writes the student notebooks, regenerates the course data and executes every notebook of
 both sets top to bottom in a fresh kernel, storing the outputs. A student notebook that someone
@@ -29,6 +30,7 @@ from pathlib import Path
 BEGIN = "### BEGIN SOLUTION"
 END = "### END SOLUTION"
 MARKDOWN_PLACEHOLDER = "*Your answer here.*"
+SOLUTION_ONLY = "solution-only"  # the cell tag of a cell the student version drops ("why ...")
 KERNELSPEC = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"  # the notebook metadata of widgets
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"  # the output that shows a widget
@@ -103,6 +105,7 @@ def student_version(solution):
     import nbformat
 
     nb = nbformat.from_dict(solution)
+    nb.cells = [c for c in nb.cells if SOLUTION_ONLY not in c.metadata.get("tags", [])]
     for cell in nb.cells:
         cell.source = strip_solution_text(cell.source, markdown=cell.cell_type == "markdown")
         if cell.cell_type == "code":

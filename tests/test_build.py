@@ -48,6 +48,19 @@ def test_student_version_records_hash_and_detects_edits():
     assert build.was_edited(student)
 
 
+def test_solution_only_cells_are_left_out_of_the_student_version():
+    solution = _solution_nb()
+    why = nbformat.v4.new_markdown_cell("**Why this works.** Because a = 1.")
+    why.metadata["tags"] = [build.SOLUTION_ONLY]
+    solution.cells.insert(2, why)
+    solution.cells.append(nbformat.v4.new_markdown_cell("## Summary"))
+    student = build.student_version(solution)
+    assert [c.source for c in student.cells] == ["# T", "a = ...  # your answer here",
+                                                 "## Summary"]
+    assert [c.id for c in student.cells] == [solution.cells[i].id for i in (0, 1, 3)]
+    assert len(solution.cells) == 4  # the solution itself keeps it
+
+
 def test_write_atomically_leaves_no_temporary(tmp_path):
     target = tmp_path / "x.ipynb"
     build.write_atomically(target, "hello")

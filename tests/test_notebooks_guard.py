@@ -51,3 +51,28 @@ def test_first_cell_is_setup(path):
     nb = json.loads(path.read_text(encoding="utf-8"))
     first = next(c for c in nb["cells"] if c["cell_type"] == "code")
     assert "".join(first["source"]) == "from slamcourse.notebook import setup; rng = setup()"
+
+
+CHECK_CELL = re.compile(r"""^check\(\s*["'](\d\d\.\d+)["']""", re.MULTILINE)
+
+
+def _shown_text(cell) -> str:
+    """What a code cell shows as text: its stream output and the text/plain of its displays."""
+    parts = []
+    for out in cell["outputs"]:
+        if out["output_type"] == "stream":
+            parts.append("".join(out["text"]))
+        elif "text/plain" in out.get("data", {}):
+            parts.append("".join(out["data"]["text/plain"]))
+    return "\n".join(parts)
+
+
+@pytest.mark.parametrize("path", PATHS, ids=_ids(PATHS))
+def test_stored_check_outputs_say_correct_in_solutions_and_not_attempted_for_students(path):
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    verdict = "correct" if path.parent.name == "solutions" else "not attempted yet"
+    for cell in nb["cells"]:
+        if cell["cell_type"] != "code":
+            continue
+        for exercise_id in CHECK_CELL.findall("".join(cell["source"])):
+            assert f"Exercise {exercise_id}: {verdict} - " in _shown_text(cell), exercise_id

@@ -5,9 +5,11 @@ In a notebook, after the answer cell::
     from slamcourse.exercises import check
     check("03.1", rodrigues)
 
-prints exactly one line: ``Exercise 03.1: correct - ...``, ``... not attempted yet - ...`` or
-``... not yet right - <diagnosis>. Hint: <hint>``. The checks of notebook ``NN`` live in the
-module ``slamcourse/exercises/nbNN.py``; how a check is written is in ``_framework.py``.
+shows exactly one line: ``Exercise 03.1: correct - ...``, ``... not attempted yet - ...`` or
+``... not yet right - <diagnosis>. Hint: <hint>`` (in a notebook with a coloured mark; an
+exercise with an explanation shows it below the line once an answer is given). The checks of
+notebook ``NN`` live in the module ``slamcourse/exercises/nbNN.py``; how a check is written is in
+``_framework.py``.
 """
 
 from __future__ import annotations
@@ -39,11 +41,28 @@ def load_all() -> dict:
 
 
 def check(exercise_id: str, answer) -> None:
-    """Print the one line of feedback on ``answer`` to exercise ``exercise_id``.
+    """Show the feedback on ``answer`` to exercise ``exercise_id``.
 
-    It never raises, also when the student's code does; it does not change the student's
-    objects (functions are called on copies of the test inputs); and it prints the same line
-    every run.
+    In a notebook it is displayed: a coloured mark and line in HTML, and as ``text/plain`` the
+    one line (with the exercise's explanation below it once an answer is given); elsewhere that
+    text is printed. It never raises, also when the student's code does; it does not change the
+    student's objects (functions are called on copies of the test inputs); and it shows the
+    same text every run.
     """
     _load_notebook_checks(exercise_id)
-    print(run_check(exercise_id, answer))
+    feedback = run_check(exercise_id, answer)
+    shell = _ipython()
+    if shell is None:
+        print(feedback.plain())
+    else:
+        shell.display_pub.publish({"text/plain": feedback.plain(),
+                                   "text/html": feedback._repr_html_()})
+
+
+def _ipython():
+    """The running IPython shell, or ``None`` outside IPython."""
+    try:
+        from IPython import get_ipython
+    except ImportError:
+        return None
+    return get_ipython()

@@ -12,15 +12,28 @@ Tools for writing checks:
 - :func:`as_result_array` turns what came back into a float array of the expected shape;
 - :class:`Mistake` and :func:`diagnose` compare a wrong answer with the typical mistakes, so the
   feedback says *which* mistake was made ("you returned R^T instead of R").
+
+Two options of :func:`exercise` keep an exercise honest:
+
+- ``reveal``: the explanation of the answer (what a predict exercise shows afterwards). It is
+  part of the feedback only once the student handed over an answer, so a notebook run top to
+  bottom untouched shows no answer;
+- ``forbidden``: the library functions the student's code re-derives (dotted names). While
+  :func:`call` runs the student's function, they raise, and the feedback says to write the
+  formula (see ``_shortcuts.py``).
 """
 
 from __future__ import annotations
 
+import contextvars
 import copy
+import html
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+
+from ._shortcuts import ShortcutUsed, shortcuts_blocked
 
 KINDS = ("implement", "compute", "derive", "predict")
 
@@ -44,7 +57,11 @@ class NotAttempted(Exception):  # noqa: N818
 
 @dataclass(frozen=True)
 class Exercise:
-    """One registered exercise: its id ``NN.k``, kind, task, what a pass verifies, and hint."""
+    """One registered exercise: its id ``NN.k``, kind, task, what a pass verifies, and hint.
+
+    ``reveal`` explains the answer once one is given; ``forbidden`` names the library functions
+    that raise while the student's function runs.
+    """
 
     id: str
     kind: str
@@ -52,12 +69,19 @@ class Exercise:
     verified: str
     hint: str
     check: Callable[[object], None]
+    reveal: str | None = None
+    forbidden: tuple[str, ...] = ()
 
 
 REGISTRY: dict[str, Exercise] = {}
 
+#: The forbidden names of the exercise whose check is running (read by :func:`call`).
+_FORBIDDEN: contextvars.ContextVar[tuple[str, ...]] = contextvars.ContextVar("forbidden",
+                                                                              default=())
 
-def exercise(exercise_id: str, *, kind: str, todo: str, verified: str, hint: str):
+
+def exercise(exercise_id: str, *, kind: str, todo: str, verified: str, hint: str,
+             reveal: str | None = None, forbidden: Sequence[str] = ()):
     """Register the decorated function as the check of exercise ``exercise_id``.
 
     Parameters
@@ -72,6 +96,14 @@ def exercise(exercise_id: str, *, kind: str, todo: str, verified: str, hint: str
         What a pass has verified, shown with ``correct``.
     hint : str
         The hint shown with a wrong answer when the diagnosis brings no hint of its own.
+    reveal : str, optional
+        The explanation of the answer, shown below the feedback line once the answer is no
+        longer the placeholder (right or wrong), never before.
+    forbidden : sequence of str, optional
+        Dotted names of the library functions or classes the exercise re-derives, e.g.
+        ``("slamcourse.rotvec_to_matrix", "scipy.spatial.transform.Rotation")``. While
+        :func:`call` runs the student's function, each raises under every name it has; the
+        feedback then says to write the formula.
     """
     if kind not in KINDS:
         raise ValueError(f"kind: expected one of {KINDS}, got {kind!r}")
@@ -79,7 +111,8 @@ def exercise(exercise_id: str, *, kind: str, todo: str, verified: str, hint: str
         raise ValueError(f"exercise {exercise_id} is registered twice")
 
     def register(check_fn):
-        REGISTRY[exercise_id] = Exercise(exercise_id, kind, todo, verified, hint, check_fn)
+        REGISTRY[exercise_id] = Exercise(exercise_id, kind, todo, verified, hint, check_fn,
+                                         reveal, tuple(forbidden))
         return check_fn
 
     return register
@@ -124,10 +157,17 @@ def call(fn, *args):
     """Call the student's ``fn`` on deep copies of ``args`` and return what it returns.
 
     A placeholder result raises :class:`NotAttempted`; an exception inside the student's code
-    becomes :class:`NotYetRight` naming its type and message.
+    becomes :class:`NotYetRight` naming its type and message. While ``fn`` runs, the running
+    exercise's ``forbidden`` library functions raise; using one is "not yet right" too.
     """
     try:
-        result = fn(*copy.deepcopy(args))
+        with shortcuts_blocked(_FORBIDDEN.get(), fn) as allowed:
+            result = allowed(*copy.deepcopy(args))
+    except ShortcutUsed as used:
+        raise NotYetRight(f"your code calls {used.name}, the library function this exercise "
+                          "asks you to write",
+                          "write the formula yourself with numpy (np.sin, np.cos, @, ...)",
+                          "library shortcut") from None
     except Exception as exc:  # noqa: BLE001 (any error of the student's code is feedback)
         shown = ", ".join(fmt(a) for a in args)
         raise NotYetRight(f"your code raised {type(exc).__name__}: {one_line(exc)} "
@@ -217,13 +257,39 @@ class Feedback(str):
     exercise_id: str
     status: str
     mistake: str | None
+    reveal: str | None
 
-    def __new__(cls, line: str, exercise_id: str, status: str, mistake: str | None = None):
+    def __new__(cls, line: str, exercise_id: str, status: str, mistake: str | None = None,
+                reveal: str | None = None):
         if status not in STATUSES:
             raise ValueError(f"status: expected one of {STATUSES}, got {status!r}")
         feedback = super().__new__(cls, line)
         feedback.exercise_id, feedback.status, feedback.mistake = exercise_id, status, mistake
+        feedback.reveal = reveal
         return feedback
+
+    def plain(self) -> str:
+        """The text a notebook shows: the line, then the explanation if there is one."""
+        return str(self) if self.reveal is None else f"{self}\n{self.reveal}"
+
+    def _repr_pretty_(self, printer, cycle) -> None:
+        """``text/plain`` in IPython: :meth:`plain`, without the quotes of a str's repr."""
+        printer.text(self.plain())
+
+    def _repr_html_(self) -> str:
+        """A coloured mark and line: green correct, grey not attempted, red-orange wrong."""
+        mark, colour = _LOOK[self.status]
+        reveal = ("" if self.reveal is None else
+                  f'<div style="margin:0.3em 0 0 1.6em">{html.escape(self.reveal)}</div>')
+        return (f'<div class="slamcourse-feedback slamcourse-{self.status.replace(" ", "-")}" '
+                f'style="border-left:4px solid {colour};padding:0.2em 0.6em">'
+                f'<span style="color:{colour};font-weight:bold">{mark}</span> '
+                f'{html.escape(str(self))}{reveal}</div>')
+
+
+#: The mark and colour of each status in the HTML display of a :class:`Feedback`.
+_LOOK = {"correct": ("\u2714", "#2e7d32"), "not attempted": ("\u25cb", "#757575"),
+         "wrong": ("\u2718", "#d84315")}
 
 
 def run_check(exercise_id: str, answer) -> Feedback:
@@ -234,6 +300,7 @@ def run_check(exercise_id: str, answer) -> Feedback:
         known = ", ".join(sorted(REGISTRY)) or "none loaded"
         return Feedback(f"{prefix} not yet right - there is no exercise {exercise_id}. "
                         f"Hint: known: {known}", exercise_id, "wrong")
+    token = _FORBIDDEN.set(ex.forbidden)
     try:
         ex.check(answer if callable(answer) else copy.deepcopy(answer))
     except NotAttempted:
@@ -241,9 +308,13 @@ def run_check(exercise_id: str, answer) -> Feedback:
     except NotYetRight as wrong:
         hint = wrong.hint or ex.hint
         return Feedback(f"{prefix} not yet right - {one_line(wrong.diagnosis)}. "
-                        f"Hint: {one_line(hint)}", exercise_id, "wrong", wrong.mistake)
+                        f"Hint: {one_line(hint)}", exercise_id, "wrong", wrong.mistake,
+                        ex.reveal)
     except Exception as exc:  # noqa: BLE001 (the check must never raise at the student)
         return Feedback(f"{prefix} not yet right - the check could not use your answer "
                         f"({type(exc).__name__}: {one_line(exc)}). Hint: {ex.hint}",
-                        exercise_id, "wrong")
-    return Feedback(f"{prefix} correct - {ex.verified}", exercise_id, "correct")
+                        exercise_id, "wrong", reveal=ex.reveal)
+    finally:
+        _FORBIDDEN.reset(token)
+    return Feedback(f"{prefix} correct - {ex.verified}", exercise_id, "correct",
+                    reveal=ex.reveal)

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 from ._framework import NotAttempted, NotYetRight, is_placeholder
 
+#: The name under which a result typed in (or simplified away) is reported.
+TYPED_RESULT = "typed result"
+
 
 def sympy_answer(value, symbols, what: str):
     """A student's sympy answer as a ``sympy.Matrix``, its symbols replaced by the check's.
@@ -77,3 +80,40 @@ def vanishes(expr, angles) -> bool:
         if sp.reduced(poly, circles, *sines, *cosines)[1] != 0:
             return False
     return True
+
+
+def derived_from(expr, given, what: str, how: str) -> None:
+    """Require that ``expr`` was computed from the task's symbols, not typed in.
+
+    A derivation hands over what sympy computes, before any simplification: ``R.T * R`` is a
+    matrix of sines and cosines of the angles, ``R.trace()`` of a Rodrigues matrix still holds
+    the axis components, which only the unit-axis constraint removes. A result typed in
+    (``sp.eye(3)``, ``1``, ``1 + 2*cos(theta)``) or simplified to the answer contains none of
+    ``given``, and is "not yet right".
+
+    Parameters
+    ----------
+    expr : sympy expression or Matrix
+        The student's answer (after :func:`sympy_answer`).
+    given : iterable of sympy.Symbol
+        The symbols that appear in every honest derivation and cancel only in its simplification.
+    what : str
+        What the answer is, for the diagnosis ("gram").
+    how : str
+        The hint: how to compute it from the given objects ("gram = R.T * R").
+
+    Raises
+    ------
+    NotYetRight
+        Named :data:`TYPED_RESULT`, if ``expr`` contains none of ``given``.
+    """
+    import sympy as sp
+
+    names = sorted(s.name for s in given)
+    free = sp.sympify(expr).free_symbols if not isinstance(expr, sp.MatrixBase) else \
+        expr.free_symbols
+    if not {s.name for s in free} & set(names):
+        raise NotYetRight(f"{what} contains none of {', '.join(names)}: it was typed in (or "
+                          "simplified), not computed from the task's objects",
+                          f"{how}, and hand it over unsimplified: the check does the "
+                          "simplification", TYPED_RESULT)
