@@ -55,6 +55,13 @@ def test_01_1_mistakes(student, fragment):
     assert_wrong("01.1", student, fragment, "for the pose (x, y, theta) = (2, 1, 0.5236)")
 
 
+def test_01_1_degrees():
+    assert_wrong("01.1", lambda x, y, th, p: rot2(math.radians(th)) @ p + [x, y],
+                 "you took theta for degrees")
+    assert run_check("01.1", lambda x, y, th, p: rot2(math.radians(th)) @ p + [x, y]).mistake == \
+        "degrees"
+
+
 def test_01_1_wrong_only_at_theta_pi_is_caught():
     def f(x, y, theta, p):  # special-cases theta = pi wrongly
         return p + [x, y] if theta > 3 else to_world(x, y, theta, p)
@@ -68,46 +75,134 @@ def test_01_1_wrong_shape_and_exception():
     assert_wrong("01.1", lambda x, y, th, p: p @ np.eye(3), "your code raised ValueError")
 
 
-# --- 01.2 hat ----------------------------------------------------------------------------------
+# --- 01.2 cross product from the determinant ---------------------------------------------------
 
-def test_01_2_right_answer_via_cross_of_identity():
-    assert line("01.2", lambda a: np.cross(a, np.eye(3) * -1.0)).startswith(
-        "Exercise 01.2: correct - ")
-
-
-def test_01_2_transposed():
-    def hat_t(a):
-        return np.array([[0, a[2], -a[1]], [-a[2], 0, a[0]], [a[1], -a[0], 0]])
-
-    assert_wrong("01.2", hat_t, "your matrix is hat(a)^T = -hat(a)")
+def from_determinant(a, b):
+    i, j, k = sp.symbols("i j k")
+    D = sp.Matrix([[i, j, k], a.T, b.T]).det()
+    return sp.Matrix([D.coeff(i), D.coeff(j), D.coeff(k)])
 
 
-def test_01_2_one_sign_slipped():
-    def hat_slip(a):
-        return np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [a[1], a[0], 0]])
+def test_01_2_right_by_hand_as_a_list():
+    def by_hand(a, b):
+        return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 
-    assert_wrong("01.2", hat_slip, "not skew-symmetric")
-
-
-def test_01_2_entries_in_wrong_places():
-    def hat_shuffled(a):
-        return np.array([[0, -a[0], a[1]], [a[0], 0, -a[2]], [-a[1], a[2], 0]])
-
-    assert_wrong("01.2", hat_shuffled, "some entries are in the wrong place")
+    assert line("01.2", by_hand).startswith("Exercise 01.2: correct - ")
 
 
-# --- 01.3 angle_between ------------------------------------------------------------------------
+def test_01_2_library_cross_and_hat_raise():
+    for shortcut in (lambda a, b: a.cross(b), lambda a, b: sym.hat(a) * b,
+                     lambda a, b: sp.Matrix(np.cross(list(a), list(b)))):
+        out = run_check("01.2", shortcut)
+        assert out.mistake == "library shortcut", out
+        assert "your code calls" in out
+
+
+def test_01_2_typed_in_the_tasks_symbols_fails_for_other_vectors():
+    a1, a2, a3, b1, b2, b3 = sp.symbols("a1:4 b1:4")
+    assert_wrong("01.2", lambda a, b: sp.Matrix([a2 * b3 - a3 * b2, a3 * b1 - a1 * b3,
+                                                 a1 * b2 - a2 * b1]),
+                 "symbols the task does not define: a1, a2, a3, b1, b2, b3")
+
+
+def test_01_2_whole_determinant():
+    def whole(a, b):
+        i, j, k = sp.symbols("i j k")
+        return sp.Matrix([[i, j, k], a.T, b.T]).det()
+
+    assert_wrong("01.2", whole, "the determinant as one expression")
+    assert run_check("01.2", whole).mistake == "determinant not collected"
+
+
+def test_01_2_b_cross_a():
+    assert_wrong("01.2", lambda a, b: from_determinant(b, a), "your vector is b x a")
+    assert run_check("01.2", lambda a, b: from_determinant(b, a)).mistake == "rows swapped"
+
+
+def test_01_2_middle_sign():
+    def slipped(a, b):
+        c = from_determinant(a, b)
+        return sp.Matrix([c[0], -c[1], c[2]])
+
+    assert_wrong("01.2", slipped, "the j component has the wrong sign")
+    assert run_check("01.2", slipped).mistake == "cofactor sign"
+
+
+def test_01_2_not_a_matrix_and_wrong_size():
+    assert_wrong("01.2", lambda a, b: "a1", "expected a sympy Matrix, got str")
+    assert_wrong("01.2", lambda a, b: from_determinant(a, b)[:2, :], "3 components")
+
+
+# --- 01.3 vee ------------------------------------------------------------------------------------
+
+def vee_refusing(M, tol=1e-9):
+    M = np.asarray(M, dtype=float)
+    off = np.abs(M + M.T).max()
+    if off > tol:
+        raise ValueError(f"M is not skew-symmetric: max |M + M^T| = {off:.3g}")
+    return np.array([M[2, 1], M[0, 2], M[1, 0]])
+
+
+def test_01_3_right_with_the_skew_part():
+    def averaging(M):
+        vee_refusing(M)
+        S = (M - M.T) / 2
+        return np.array([S[2, 1], S[0, 2], S[1, 0]])
+
+    assert line("01.3", averaging).startswith("Exercise 01.3: correct - ")
+    assert line("01.3", vee_refusing).startswith("Exercise 01.3: correct - ")
+
+
+def test_01_3_upper_triangle_gives_minus_a():
+    def upper(M):
+        vee_refusing(M)
+        return np.array([M[1, 2], M[2, 0], M[0, 1]])
+
+    assert_wrong("01.3", upper, "you returned -a")
+    assert run_check("01.3", upper).mistake == "sign flipped"
+
+
+def test_01_3_reversed_components():
+    assert_wrong("01.3", lambda M: np.array([M[1, 0], M[0, 2], M[2, 1]]), "reverse order")
+    assert run_check("01.3", lambda M: np.array([M[1, 0], M[0, 2], M[2, 1]])).mistake == \
+        "components reversed"
+
+
+def test_01_3_a_non_skew_matrix_must_be_refused():
+    out = run_check("01.3", lambda M: np.array([M[2, 1], M[0, 2], M[1, 0]]))
+    assert "instead of raising ValueError" in out and out.mistake == "not refused"
+
+
+def test_01_3_rounding_noise_must_be_accepted():
+    def exact(M):
+        if not np.array_equal(M, -M.T):
+            raise ValueError("not skew-symmetric")
+        return np.array([M[2, 1], M[0, 2], M[1, 0]])
+
+    out = run_check("01.3", exact)
+    assert "with rounding noise (max |M + M^T| = 2e-16) raised ValueError" in out, out
+    assert out.mistake == "no tolerance"
+
+
+def test_01_3_library_vee_raises():
+    import slamcourse as sc
+
+    for shortcut in (sc.vee, lambda M: sc.vee(M), lambda M: sc.skew.vee(M)):
+        assert run_check("01.3", shortcut).mistake == "library shortcut"
+
+
+# --- 01.4 angle_between ------------------------------------------------------------------------
 
 def robust(a, b):
     return np.arctan2(np.linalg.norm(np.cross(a, b)), np.dot(a, b))
 
 
-def test_01_3_arccos_with_clip_loses_digits():
+def test_01_4_arccos_with_clip_loses_digits():
     def f(a, b):
         c = np.dot(a, b) / (np.linalg.norm(a) * np.linalg.norm(b))
         return np.arccos(np.clip(c, -1.0, 1.0))
 
-    assert_wrong("01.3", f, "arccos loses the digits there")
+    assert_wrong("01.4", f, "arccos loses the digits there")
 
 
 def plain_dot(a, b):
@@ -119,72 +214,36 @@ def plain_cosine(a, b):
     return plain_dot(a, b) / (math.sqrt(plain_dot(a, a)) * math.sqrt(plain_dot(b, b)))
 
 
-def test_01_3_arccos_without_clip_fails_for_parallel_vectors():
+def test_01_4_arccos_without_clip_fails_for_parallel_vectors():
     # for a = [0.1, 0.1, 0.2], b = [1, 1, 2] the quotient rounds to 1 + 2.2e-16
     assert plain_cosine([0.1, 0.1, 0.2], [1.0, 1.0, 2.0]) > 1.0
-    assert_wrong("01.3", lambda a, b: math.acos(plain_cosine(a, b)),
+    assert_wrong("01.4", lambda a, b: math.acos(plain_cosine(a, b)),
                  "your code raised ValueError: math domain error")
 
     def g(a, b):
         with np.errstate(invalid="ignore"):
             return np.arccos(np.float64(plain_cosine(a, b)))
 
-    assert_wrong("01.3", g, "you got NaN: arccos was given a number outside [-1, 1]")
+    assert_wrong("01.4", g, "you got NaN: arccos was given a number outside [-1, 1]")
 
 
-def test_01_3_degrees():
-    assert_wrong("01.3", lambda a, b: np.degrees(robust(a, b)), "that is the angle in degrees")
+def test_01_4_degrees():
+    assert_wrong("01.4", lambda a, b: np.degrees(robust(a, b)), "that is the angle in degrees")
 
 
-def test_01_3_atan2_arguments_swapped():
-    assert_wrong("01.3", lambda a, b: np.arctan2(np.dot(a, b), np.linalg.norm(np.cross(a, b))),
+def test_01_4_atan2_arguments_swapped():
+    assert_wrong("01.4", lambda a, b: np.arctan2(np.dot(a, b), np.linalg.norm(np.cross(a, b))),
                  "the arguments of atan2 are swapped")
 
 
-def test_01_3_not_normalised():
-    assert_wrong("01.3", lambda a, b: np.arccos(np.clip(np.dot(a, b), -1, 1)),
+def test_01_4_not_normalised():
+    assert_wrong("01.4", lambda a, b: np.arccos(np.clip(np.dot(a, b), -1, 1)),
                  "you got arccos(a . b), but a and b are not unit vectors")
 
 
-def test_01_3_arcsin_fails_beyond_90_degrees():
+def test_01_4_arcsin_fails_beyond_90_degrees():
     def f(a, b):
         s = np.linalg.norm(np.cross(a, b)) / (np.linalg.norm(a) * np.linalg.norm(b))
         return np.arcsin(min(s, 1.0))
 
-    assert_wrong("01.3", f, "wrong for antiparallel a = [3, 4, 0]")
-
-
-# --- 01.4 cross product from the determinant ---------------------------------------------------
-
-def determinant_parts():
-    a, b = sym.vector("a"), sym.vector("b")
-    i, j, k = sp.symbols("i j k")
-    return a, b, (i, j, k), sp.Matrix([[i, j, k], a.T, b.T]).det()
-
-
-def test_01_4_right_with_plain_symbols_and_a_row():
-    a1, a2, a3, b1, b2, b3 = sp.symbols("a1:4 b1:4")  # no real=True: matched by name
-    assert line("01.4", [a2 * b3 - a3 * b2, a3 * b1 - a1 * b3, a1 * b2 - a2 * b1]).startswith(
-        "Exercise 01.4: correct - ")
-
-
-def test_01_4_whole_determinant():
-    *_, det = determinant_parts()
-    assert_wrong("01.4", det, "the determinant as one expression")
-
-
-def test_01_4_b_cross_a():
-    a, b, _, _ = determinant_parts()
-    assert_wrong("01.4", b.cross(a), "your vector is b x a")
-
-
-def test_01_4_middle_sign():
-    a, b, _, _ = determinant_parts()
-    c = a.cross(b)
-    assert_wrong("01.4", sp.Matrix([c[0], -c[1], c[2]]), "the j component has the wrong sign")
-
-
-def test_01_4_foreign_symbols_and_not_sympy():
-    x = sp.Symbol("x")
-    assert_wrong("01.4", sp.Matrix([x, 0, 0]), "symbols the task does not define: x")
-    assert_wrong("01.4", "a1", "should be a sympy expression")
+    assert_wrong("01.4", f, "wrong for antiparallel a = [3, 4, 0]")

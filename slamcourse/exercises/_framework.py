@@ -166,7 +166,7 @@ def call(fn, *args):
     except ShortcutUsed as used:
         raise NotYetRight(f"your code calls {used.name}, the library function this exercise "
                           "asks you to write",
-                          "write the formula yourself with numpy (np.sin, np.cos, @, ...)",
+                          "write the formula yourself, as the task asks",
                           "library shortcut") from None
     except Exception as exc:  # noqa: BLE001 (any error of the student's code is feedback)
         shown = ", ".join(fmt(a) for a in args)

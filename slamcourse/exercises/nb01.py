@@ -1,10 +1,11 @@
 """Checks of notebook 01, points, vectors and frames: ``check("01.k", answer)``.
 
 - 01.1 (implement) ``body_to_world_2d(x, y, theta, p_body)``: a point of the robot frame in the
-  world frame, ``p_W = R(theta) p_B + [x, y]``.
-- 01.2 (implement) ``hat(a)``: the skew-symmetric matrix with ``hat(a) @ b == a x b``.
-- 01.3 (implement) ``angle_between(a, b)``: accurate also for nearly parallel vectors.
-- 01.4 (derive) the components of ``a x b`` from the determinant form, with sympy.
+  world frame, ``p_W = R(theta) p_B + [x, y]``; catches R^T, the lost translation, degrees.
+- 01.2 (derive) ``cross_from_determinant(a, b)``: the components of ``a x b`` by expanding the
+  determinant with sympy (``Matrix.cross`` and the hat matrix raise while it runs).
+- 01.3 (implement) ``vee(M)``: the vector of a skew-symmetric matrix, refusing one that is not.
+- 01.4 (implement) ``angle_between(a, b)``: accurate also for nearly parallel vectors.
 """
 
 from __future__ import annotations
@@ -19,10 +20,10 @@ from ._framework import (
     NotYetRight,
     as_result_array,
     call,
-    close,
     diagnose,
     exercise,
     fmt,
+    one_line,
     student_function,
 )
 from ._symbolic import sympy_answer
@@ -48,7 +49,8 @@ POSES_2D = [
 
 
 @exercise("01.1", kind="implement",
-          todo="write body_to_world_2d(x, y, theta, p_body), returning R(theta) @ p_body + [x, y]",
+          todo="write body_to_world_2d(x, y, theta, p_body), returning the world coordinates of "
+               "the robot-frame point p_body",
           verified="p_W = R(theta) p_B + t for 6 poses, incl. theta = 0, pi/2, pi, negative theta "
                    "and the robot's own origin",
           hint="build R = [[cos, -sin], [sin, cos]] of theta, rotate p_body, then add (x, y)")
@@ -67,50 +69,144 @@ def check_body_to_world_2d(answer):
                     "(x, y) is already in world coordinates: add it after rotating, R p + t"),
             Mistake(R.T @ (p - t), f"{where}, you went the other way, world -> body: R^T (p - t)",
                     "p_body is in the robot frame; its world coordinates are R p_body + t"),
+            Mistake(_rot2(math.radians(theta)) @ p + t, f"{where}, you took theta for degrees "
+                    f"(you rotated by {theta:.4g}° instead of {theta:.4g} rad)",
+                    "theta is in radians: np.cos(theta), no np.radians", "degrees"),
         ], where)
 
 
 # --- 01.2 -------------------------------------------------------------------------------------
 
-#: (a, b): the product hat(a) @ b must be a x b; b parallel to a, a zero, a an axis.
-HAT_CASES = [
-    ([1.0, 2.0, 3.0], [-0.5, 4.0, 1.0]),
-    ([0.3, -1.1, 0.7], [0.6, -2.2, 1.4]),
-    ([0.0, 0.0, 1.0], [1.0, 0.0, 0.0]),
-    ([0.0, 0.0, 0.0], [1.0, -2.0, 0.5]),
-    ([-2.0, 0.5, -4.0], [3.0, 1.0, 2.0]),
-]
+#: The names of the symbolic vectors the check hands over: the task's, then others, so that an
+#: answer typed in the task's symbols a1 ... b3 is not mistaken for a derivation.
+CROSS_VECTORS = (("a", "b"), ("u", "w"))
 
 
-@exercise("01.2", kind="implement",
-          todo="write hat(a), returning the 3x3 skew-symmetric matrix of a",
-          verified="hat(a) is skew-symmetric and hat(a) @ b == a x b for 5 pairs, "
-                   "incl. a = 0, a along z, and b parallel to a",
-          hint="row 1 is [0, -a3, a2]; below the diagonal each entry is minus its mirror")
-def check_hat(answer):
-    f = student_function(answer, "hat")
-    for a, b in HAT_CASES:
-        a, b = np.array(a), np.array(b)
-        where = f"for a = {fmt(a)}"
-        got = as_result_array(call(f, a), (3, 3), "hat(a)")
-        expected = hat(a)
-        if close(got, expected):
+def _determinant_entries(result, where: str):
+    """The student's components as a 3x1 sympy Matrix, or the diagnosis of what came back."""
+    import sympy as sp
+
+    i, j, k = sp.symbols("i j k")
+    one_expression = (isinstance(result, sp.Expr) or isinstance(result, sp.MatrixBase)
+                      and len(result) == 1)
+    if one_expression and sp.sympify(result).has(i, j, k):
+        raise NotYetRight(f"{where}, you returned the determinant as one expression in i, j, k",
+                          "collect the coefficient of each unit vector: "
+                          "sp.Matrix([D.coeff(i), D.coeff(j), D.coeff(k)])",
+                          "determinant not collected")
+    try:
+        got = sp.Matrix(result)
+    except (TypeError, ValueError):
+        raise NotYetRight(f"{where}, expected a sympy Matrix, got {type(result).__name__}",
+                          "return sp.Matrix([x, y, z])") from None
+    if len(got) != 3:
+        raise NotYetRight(f"{where}, cross_from_determinant should return 3 components, got "
+                          f"shape {got.shape}", "return sp.Matrix([x, y, z])")
+    return got.reshape(3, 1)
+
+
+@exercise("01.2", kind="derive",
+          todo="write cross_from_determinant(a, b): expand the determinant with rows (i, j, k), "
+               "a, b and return its coefficients of i, j, k as a 3x1 sp.Matrix",
+          verified="sympy: your components equal a x b = [a2 b3 - a3 b2, a3 b1 - a1 b3, "
+                   "a1 b2 - a2 b1] for symbolic vectors of any name, derived without "
+                   "Matrix.cross or the hat matrix",
+          hint="D = sp.Matrix([[i, j, k], a.T, b.T]).det(); then D.coeff(i), D.coeff(j), "
+               "D.coeff(k)",
+          forbidden=("sympy.Matrix.cross", "numpy.cross", "slamcourse.hat",
+                     "slamcourse.symbolic.hat"))
+def check_cross_from_determinant(answer):
+    import sympy as sp
+
+    from ..symbolic import vector
+
+    f = student_function(answer, "cross_from_determinant")
+    for name_a, name_b in CROSS_VECTORS:
+        a, b = vector(name_a), vector(name_b)
+        where = f"for the vectors {name_a}, {name_b}"
+        got = _determinant_entries(call(f, a, b), where)
+        got = sympy_answer(got, [*a, *b], f"cross_from_determinant({name_a}, {name_b})")
+        expected = sp.Matrix([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                              a[0] * b[1] - a[1] * b[0]])
+
+        def same(u, got=got):
+            return (u - got).expand() == sp.zeros(3, 1)
+
+        if same(expected):
             continue
-        if close(got, -expected):
-            raise NotYetRight(f"{where}, your matrix is hat(a)^T = -hat(a): every sign is flipped, "
-                              "so hat(a) @ b gives b x a",
-                              "the entry in row 1, column 2 is -a3")
-        if not close(got, -got.T):
-            raise NotYetRight(f"{where}, your matrix is not skew-symmetric: M + M^T = "
-                              f"{fmt(got + got.T)}, a sign slipped",
-                              "the diagonal is 0 and M[j, i] = -M[i, j]")
-        raise NotYetRight(f"{where}, hat(a) @ b = {fmt(got @ b)} but a x b = {fmt(np.cross(a, b))} "
-                          f"(b = {fmt(b)}): some entries are in the wrong place",
-                          "row i of hat(a) does not contain a_i: [[0, -a3, a2], [a3, 0, -a1], "
-                          "[-a2, a1, 0]]")
+        if same(-expected):
+            raise NotYetRight(f"{where}, your vector is b x a = -(a x b): the rows of the "
+                              "determinant are i j k, then a, then b", "put a in the second row",
+                              "rows swapped")
+        if same(sp.Matrix([expected[0], -expected[1], expected[2]])):
+            raise NotYetRight(f"{where}, the j component has the wrong sign: expanding along "
+                              "the first row, the cofactor of j carries a minus (signs + - +)",
+                              "a x b = i (a2 b3 - a3 b2) - j (a1 b3 - a3 b1) + k (a1 b2 - a2 b1)",
+                              "cofactor sign")
+        raise NotYetRight(f"{where}, your components {one_line(list(got))} are not a x b",
+                          "expand the determinant again")
 
 
 # --- 01.3 -------------------------------------------------------------------------------------
+
+#: Vectors whose hat matrix vee must invert: generic, zero, along an axis.
+VEE_VECTORS = ([1.0, 2.0, 3.0], [-0.4, 1.1, -2.5], [0.0, 0.0, 0.0], [0.0, 0.0, 1.0])
+#: Rounding noise on the diagonal of a hat matrix: max |M + M^T| = 2e-16, vee must accept it.
+NOISE = np.diag([1e-16, 0.0, -1e-16])
+#: Not skew-symmetric: max |M + M^T| = 0.2; vee must refuse it.
+NOT_SKEW = hat([1.0, 2.0, 3.0]) + np.array([[0.0, 0.0, 0.1], [0.0, 0.0, 0.0], [0.1, 0.0, 0.0]])
+
+
+def _vee_mistakes(M, where: str):
+    upper = np.array([M[1, 2], M[2, 0], M[0, 1]])
+    return [
+        Mistake(upper, f"{where}, you returned -a: [M[1, 2], M[2, 0], M[0, 1]] are the entries "
+                "above the diagonal, which carry the minus signs",
+                "hat(a) = [[0, -a3, a2], [a3, 0, -a1], [-a2, a1, 0]]: a1 = M[2, 1]",
+                "sign flipped"),
+        Mistake(np.array([M[1, 0], M[0, 2], M[2, 1]]), f"{where}, your components are in "
+                "reverse order: [a3, a2, a1]", "a1 sits in row 3, column 2: M[2, 1]",
+                "components reversed"),
+    ]
+
+
+@exercise("01.3", kind="implement",
+          todo="write vee(M), returning the vector a with hat(a) = M, refusing a matrix that is "
+               "not skew-symmetric",
+          verified="vee(hat(a)) == a for 4 vectors incl. 0 and an axis; a matrix skew-symmetric "
+                   "up to rounding is accepted, one off by 0.1 refused with a ValueError",
+          hint="a = [M[2, 1], M[0, 2], M[1, 0]]; first raise ValueError if max |M + M^T| is "
+               "larger than a small tolerance (1e-9)",
+          forbidden=("slamcourse.vee", "slamcourse.symbolic.vee"))
+def check_vee(answer):
+    f = student_function(answer, "vee")
+    for a in VEE_VECTORS:
+        a = np.array(a)
+        M = hat(a)
+        where = f"for M = hat({fmt(a)})"
+        got = as_result_array(call(f, M), (3,), "vee(M)")
+        diagnose(got, a, _vee_mistakes(M, where), where)
+    noisy = hat(np.array(VEE_VECTORS[0])) + NOISE
+    try:
+        call(f, noisy)
+    except NotYetRight as refused:
+        raise NotYetRight(f"for M = hat([1, 2, 3]) with rounding noise (max |M + M^T| = 2e-16) "
+                          f"{refused.diagnosis.removeprefix('your code ')}: it is skew-symmetric "
+                          "up to rounding", "compare max |M + M^T| with a tolerance, not == 0",
+                          "no tolerance") from None
+    try:
+        result = call(f, NOT_SKEW)
+    except NotYetRight as refused:
+        if "raised ValueError" in refused.diagnosis:
+            return
+        raise
+    raise NotYetRight(f"for M = {fmt(NOT_SKEW)}, not skew-symmetric (max |M + M^T| = 0.2), you "
+                      f"returned {fmt(result)} instead of raising ValueError",
+                      "check max |M + M^T| first and raise ValueError saying how large it is",
+                      "not refused")
+
+
+# --- 01.4 -------------------------------------------------------------------------------------
 
 #: (a, b, how they are written in a diagnosis): a generic pair, perpendicular, antiparallel, and
 #: (nearly) parallel vectors; the parallel pair's a . b / (|a| |b|) rounds to 1 + 2e-16.
@@ -144,7 +240,7 @@ def _angle_result(value, where: str) -> float:
     return float(as_result_array(value, (), "angle_between(a, b)"))
 
 
-@exercise("01.3", kind="implement",
+@exercise("01.4", kind="implement",
           todo="write angle_between(a, b), returning the angle in radians, in [0, pi]",
           verified="the angle within 1e-12 rad near 0 and pi (1e-9 relative elsewhere) for 7 "
                    "pairs, incl. parallel, antiparallel and nearly parallel vectors of any length",
@@ -176,46 +272,3 @@ def check_angle_between(answer):
             mistakes.append(Mistake(math.acos(dot), f"{where}, you got arccos(a . b), but a and "
                                     "b are not unit vectors", "divide a . b by |a| |b|"))
         diagnose(got, expected, mistakes, where, tol=tol)
-
-
-# --- 01.4 -------------------------------------------------------------------------------------
-
-
-@exercise("01.4", kind="derive",
-          todo="expand the determinant with rows (i, j, k), a, b and collect the coefficients "
-               "of i, j, k into cross = sp.Matrix([...])",
-          verified="sympy: your vector equals a x b = [a2 b3 - a3 b2, a3 b1 - a1 b3, "
-                   "a1 b2 - a2 b1] for symbolic a, b",
-          hint="D = sp.Matrix([[i, j, k], a.T, b.T]).det(); then D.coeff(i), D.coeff(j), "
-               "D.coeff(k)")
-def check_cross_from_determinant(answer):
-    import sympy as sp
-
-    from ..symbolic import vector
-
-    a, b = vector("a"), vector("b")
-    i, j, k = sp.symbols("i j k")
-    got = sympy_answer(answer, [*a, *b, i, j, k], "your cross")
-    if got.shape == (1, 1) and got[0].has(i, j, k):
-        raise NotYetRight("you handed over the determinant as one expression in i, j, k",
-                          "collect the coefficient of each unit vector: "
-                          "sp.Matrix([D.coeff(i), D.coeff(j), D.coeff(k)])")
-    if len(got) != 3:
-        raise NotYetRight(f"your cross should have 3 components, got shape {got.shape}",
-                          "return sp.Matrix([x, y, z])")
-    got = got.reshape(3, 1)
-    expected = a.cross(b)
-
-    def same(u):
-        return (u - got).expand() == sp.zeros(3, 1)
-
-    if same(expected):
-        return
-    if same(-expected):
-        raise NotYetRight("your vector is b x a = -(a x b): the rows of the determinant are "
-                          "i j k, then a, then b", "put a in the second row")
-    if same(sp.Matrix([expected[0], -expected[1], expected[2]])):
-        raise NotYetRight("the j component has the wrong sign: expanding along the first row, "
-                          "the cofactor of j carries a minus (signs + - +)",
-                          "a x b = i (a2 b3 - a3 b2) - j (a1 b3 - a3 b1) + k (a1 b2 - a2 b1)")
-    raise NotYetRight(f"your vector {list(got)} is not a x b", "expand the determinant again")
