@@ -31,88 +31,140 @@ def assert_wrong(exercise_id, answer, *fragments):
         assert fragment in out, out
 
 
-# --- 02.1 R^T R = I and det R = 1 for the Euler product ----------------------------------------
+# --- 02.1 R^T R = I and det R = 1 for the Euler product, the rotations built by hand --------
 
-@pytest.fixture(scope="module")
-def euler():
-    yaw, pitch, roll = sp.symbols("yaw pitch roll")  # no real=True: matched by name
-    return yaw, pitch, roll, sym.rotz(yaw) * sym.roty(pitch) * sym.rotx(roll)
+def Rz(a):
+    return sp.Matrix([[sp.cos(a), -sp.sin(a), 0], [sp.sin(a), sp.cos(a), 0], [0, 0, 1]])
 
 
-def test_02_1_unsimplified_but_right_is_correct(euler):
-    *_, R = euler
-    assert_correct("02.1", (R, R.T * R, R.det()))
+def Ry(b):
+    return sp.Matrix([[sp.cos(b), 0, sp.sin(b)], [0, 1, 0], [-sp.sin(b), 0, sp.cos(b)]])
 
 
-def test_02_1_reversed_order(euler):
-    yaw, pitch, roll, _ = euler
-    R = sym.rotx(roll) * sym.roty(pitch) * sym.rotz(yaw)
-    assert_wrong("02.1", (R, R.T * R, R.det()), "Rx(roll) Ry(pitch) Rz(yaw): the order is reversed")
+def Rx(c):
+    return sp.Matrix([[1, 0, 0], [0, sp.cos(c), -sp.sin(c)], [0, sp.sin(c), sp.cos(c)]])
 
 
-def test_02_1_own_ry_with_swapped_signs(euler):
-    yaw, pitch, roll, _ = euler
-    c, s = sp.cos(pitch), sp.sin(pitch)
-    Ry = sp.Matrix([[c, 0, -s], [0, 1, 0], [s, 0, c]])
-    R = sym.rotz(yaw) * Ry * sym.rotx(roll)
-    assert_wrong("02.1", (R, R.T * R, R.det()), "Ry(-pitch)", "the sine signs of Ry are swapped")
+def euler_with(product, gram=lambda R: R.T * R, det=lambda R: R.det()):
+    def euler_zyx_in_so3(yaw, pitch, roll):
+        R = product(yaw, pitch, roll)
+        return R, gram(R), det(R)
+
+    return euler_zyx_in_so3
 
 
-def test_02_1_gram_without_transpose(euler):
-    *_, R = euler
-    assert_wrong("02.1", (R, R * R, R.det()), "gram is R R, not R^T R")
+def test_02_1_unsimplified_but_right_is_correct():
+    assert_correct("02.1", euler_with(lambda y, p, r: Rz(y) * Ry(p) * Rx(r)))
 
 
-def test_02_1_gram_as_sum(euler):
-    *_, R = euler
-    assert_wrong("02.1", (R, R + R.T, R.det()), "gram is R + R^T")
+def test_02_1_inside_out_simplification_counts_as_typed():
+    out = run_check("02.1", euler_with(lambda y, p, r: Rz(y) * Ry(p) * Rx(r),
+                                       gram=lambda R: sp.simplify(R.T * R)))
+    assert "gram contains none of pitch, roll, yaw" in out and out.mistake == "typed result"
 
 
-def test_02_1_det_of_the_wrong_thing(euler):
-    *_, R = euler
-    assert_wrong("02.1", (R, sp.eye(3), R.trace()), "det should be the number det R = 1")
+def test_02_1_typed_results():
+    out = run_check("02.1", euler_with(lambda y, p, r: Rz(y) * Ry(p) * Rx(r),
+                                       gram=lambda R: sp.eye(3), det=lambda R: 1))
+    assert out.startswith("Exercise 02.1: not yet right - gram contains none of"), out
+    assert "hand it over unsimplified" in out and out.mistake == "typed result"
+    out = run_check("02.1", euler_with(lambda y, p, r: Rz(y) * Ry(p) * Rx(r),
+                                       det=lambda R: sp.Integer(1)))
+    assert "det contains none of" in out and out.mistake == "typed result"
 
 
-def test_02_1_shape_and_missing_parts(euler):
-    *_, R = euler
-    assert_wrong("02.1", R, "hand over three things")
-    assert_wrong("02.1", (R[:2, :], R.T * R, R.det()), "R should be a 3x3 matrix")
-    assert line("02.1", (R, ..., ...)).startswith("Exercise 02.1: not attempted yet - ")
+def test_02_1_library_rotations_raise():
+    out = run_check("02.1", euler_with(lambda y, p, r: sym.rotz(y) * sym.roty(p) * sym.rotx(r)))
+    assert "your code calls slamcourse.symbolic.rotz" in out and out.mistake == "library shortcut"
+    out = run_check("02.1", euler_with(lambda y, p, r: sym.euler_zyx_matrix(y, p, r)))
+    assert out.mistake == "library shortcut"
 
 
-# --- 02.2 camera points in the world -----------------------------------------------------------
-
-def test_02_2_right_by_hand():
-    T_WC = nb02.T_WR @ nb02.T_RC
-    points_W = (T_WC[:3, :3] @ nb02.POINTS_C.T).T + T_WC[:3, 3]
-    assert_correct("02.2", points_W)
-    assert np.allclose(points_W[0], T_WC[:3, 3])  # the camera's own origin: its position
+def test_02_1_ignoring_the_arguments_is_noticed():
+    yaw, pitch, roll = sp.symbols("yaw pitch roll", real=True)
+    fixed = euler_with(lambda *_: Rz(yaw) * Ry(pitch) * Rx(roll))
+    assert_wrong("02.1", fixed, "R for the angles alpha, beta, gamma contains symbols the task "
+                 "does not define: pitch, roll, yaw")
 
 
-@pytest.mark.parametrize(("T", "fragment"), [
-    (nb02.T_RC @ nb02.T_WR, "the product is in the wrong order"),
-    (np.linalg.inv(nb02.T_WR @ nb02.T_RC), "you mapped world -> camera"),
-    (nb02.T_WR, "the camera's mount T_RC on the robot is missing"),
-    (nb02.T_RC, "the robot's pose T_WR is missing"),
+def test_02_1_reversed_order():
+    assert_wrong("02.1", euler_with(lambda y, p, r: Rx(r) * Ry(p) * Rz(y)),
+                 "Rx(roll) Ry(pitch) Rz(yaw): the order is reversed")
+
+
+def test_02_1_own_ry_with_swapped_signs():
+    assert_wrong("02.1", euler_with(lambda y, p, r: Rz(y) * Ry(p).T * Rx(r)),
+                 "Ry(-pitch)", "the sine signs of Ry are swapped")
+
+
+def test_02_1_gram_without_transpose():
+    out = run_check("02.1", euler_with(lambda y, p, r: Rz(y) * Ry(p) * Rx(r),
+                                       gram=lambda R: R * R))
+    assert "gram is R R, not R^T R" in out and out.mistake == "no transpose"
+
+
+def test_02_1_gram_as_sum():
+    assert_wrong("02.1", euler_with(lambda y, p, r: Rz(y) * Ry(p) * Rx(r), gram=lambda R: R + R.T),
+                 "gram is R + R^T")
+
+
+def test_02_1_det_of_the_wrong_thing():
+    assert_wrong("02.1", euler_with(lambda y, p, r: Rz(y) * Ry(p) * Rx(r), det=lambda R: R.trace()),
+                 "det should be the number det R = 1")
+
+
+def test_02_1_shape_and_missing_parts():
+    assert_wrong("02.1", lambda y, p, r: Rz(y), "return three things")
+    assert_wrong("02.1", euler_with(lambda y, p, r: (Rz(y) * Ry(p) * Rx(r))[:2, :],
+                                    det=lambda R: R[0, 0]),
+                 "R should be a 3x3 matrix")
+    assert line("02.1", lambda y, p, r: (Rz(y), ..., ...)).startswith(
+        "Exercise 02.1: not attempted yet - ")
+
+
+# --- 02.2 which are rotations ------------------------------------------------------------------
+
+TRUTH = [truth for _, _, truth, _ in nb02.CANDIDATES]
+
+
+def test_02_2_candidates_are_what_slamcourse_says():
+    assert [bool(sc.is_rotation_matrix(M)) for _, M, _, _ in nb02.CANDIDATES] == TRUTH
+    assert TRUTH == [True, True, False, False, True, False]
+
+
+@pytest.mark.parametrize(("index", "fragment"), [
+    (0, "the quarter turn Ry(-90°)"),
+    (1, "two sign flips give det = +1"),
+    (2, "det C = -0.36 - 0.64 = -1"),
+    (3, "rounding to 2 decimals"),
+    (4, "SO(3) is a group"),
+    (5, "rotations do not form a vector space"),
 ])
-def test_02_2_wrong_chain(T, fragment):
-    assert_wrong("02.2", sc.transform_points(T, nb02.POINTS_C), fragment)
+def test_02_2_each_wrong_prediction_is_explained(index, fragment):
+    guess = list(TRUTH)
+    guess[index] = not guess[index]
+    assert_wrong("02.2", guess, fragment)
+    assert run_check("02.2", guess).mistake.startswith("ABCDEF"[index])
 
 
-def test_02_2_rotation_only():
-    R_WC = nb02.T_WR[:3, :3] @ nb02.T_RC[:3, :3]
-    assert_wrong("02.2", nb02.POINTS_C @ R_WC.T, "forgot the translations")
+def test_02_2_the_verdicts_show_only_once_predicted():
+    untouched, wrong, right = (run_check("02.2", a) for a in (..., [True] * 6, TRUTH))
+    assert untouched.reveal is None
+    assert wrong.reveal == right.reveal == nb02.CANDIDATES_EXPLAINED
+    assert "C is not a rotation" in right.reveal and "E is a rotation" in right.reveal
 
 
-def test_02_2_points_as_columns():
-    T_WC = nb02.T_WR @ nb02.T_RC
-    columns = T_WC[:3, :3] @ nb02.POINTS_C.T + T_WC[:3, 3:]
-    assert_wrong("02.2", columns, "your points are the columns")
+def test_02_2_typical_beliefs():
+    every_orthogonal = [True, True, True, False, True, False]
+    assert_wrong("02.2", every_orthogonal, "C: [[0.6, 0.8, 0]", "a mirror")
+    rounding_is_fine = [True, True, False, True, True, False]
+    assert_wrong("02.2", rounding_is_fine, "D: Rz(0.3) rounded")
 
 
-def test_02_2_homogeneous_rows_are_the_wrong_shape():
-    T_WC = nb02.T_WR @ nb02.T_RC
-    assert_wrong("02.2", sc.to_homogeneous(nb02.POINTS_C) @ T_WC.T, "should have shape (3, 3)")
+def test_02_2_format():
+    assert_wrong("02.2", [True, False], "a list of 6 True/False values")
+    assert_wrong("02.2", ["no"] * 6, "should be True or False")
+    assert_correct("02.2", np.array(TRUTH))
 
 
 # --- 02.3 invert_transform ---------------------------------------------------------------------
@@ -121,8 +173,19 @@ def blocks(T):
     return T[:3, :3], T[:3, 3]
 
 
-def test_02_3_general_inverse_is_accepted():
-    assert_correct("02.3", np.linalg.inv)
+def test_02_3_library_inverses_raise():
+    import scipy.linalg
+
+    for shortcut in (np.linalg.inv, lambda T: np.linalg.inv(T), lambda T: scipy.linalg.inv(T),
+                     lambda T: np.linalg.solve(T, np.eye(4)), sc.transform_inverse):
+        out = run_check("02.3", shortcut)
+        assert out.mistake == "library shortcut", out
+        assert "write the formula" in out
+
+
+def test_02_3_whole_transpose():
+    out = run_check("02.3", lambda T: T.T)
+    assert "you transposed the whole 4x4 matrix" in out and out.mistake == "T.T"
 
 
 @pytest.mark.parametrize(("inverse_parts", "fragment"), [
@@ -169,39 +232,65 @@ def test_02_3_wrong_only_for_the_half_turn():
     assert_wrong("02.3", invert, "wrong for R = ", "t = ", "expected ")
 
 
-# --- 02.4 which are rotations ------------------------------------------------------------------
+# --- 02.4 the left camera's mount and its points in the world ---------------------------------
 
-TRUTH = [truth for _, _, truth, _ in nb02.CANDIDATES]
-
-
-def test_02_4_candidates_are_what_slamcourse_says():
-    assert [bool(sc.is_rotation_matrix(M)) for _, M, _, _ in nb02.CANDIDATES] == TRUTH
-    assert TRUTH == [False, True, False, False, True, False, False]
+def left_mount():
+    x_C, y_C, z_C = [1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]  # in the robot frame
+    return sc.make_transform(np.column_stack([x_C, y_C, z_C]), [0.1, 0.3, 0.8])
 
 
-@pytest.mark.parametrize(("index", "fragment"), [
-    (0, "det A = -1: a mirror"),
-    (1, "two sign flips give det = +1"),
-    (2, "C^T C = 4 I"),
-    (3, "its columns are not perpendicular"),
-    (4, "the rotation by 120° about [1, 1, 1]"),
-    (5, "turns a right-handed frame into a left-handed one"),
-    (6, "in 3D det(-I) = (-1)^3 = -1"),
+def with_mount(points_W, T_RC=None):
+    return (left_mount() if T_RC is None else T_RC, points_W)
+
+
+def test_02_4_right_by_hand():
+    T_WC = nb02.T_WR @ left_mount()
+    points_W = (T_WC[:3, :3] @ nb02.POINTS_C.T).T + T_WC[:3, 3]
+    assert_correct("02.4", with_mount(points_W))
+    assert np.allclose(points_W[0], T_WC[:3, 3])  # the camera's own origin: its position
+
+
+@pytest.mark.parametrize(("R", "t", "fragment", "name"), [
+    (nb02.R_RC.T, [0.1, 0.3, 0.8], "has the camera's axes as rows", "axes as rows"),
+    (nb02.R_FORWARD, [0.1, 0.3, 0.8], "the forward-looking camera of the section",
+     "forward camera"),
+    (nb02.R_RC, nb02.R_RC.T @ [0.1, 0.3, 0.8], "written in camera coordinates",
+     "translation in camera frame"),
 ])
-def test_02_4_each_wrong_prediction_is_explained(index, fragment):
-    guess = list(TRUTH)
-    guess[index] = not guess[index]
-    assert_wrong("02.4", guess, fragment)
-
-
-def test_02_4_typical_beliefs():
-    every_orthogonal = [True, True, False, False, True, True, True]
-    assert_wrong("02.4", every_orthogonal, "A: diag(1, 1, -1)")
-    only_identity_like = [False, False, False, False, False, False, False]
-    assert_wrong("02.4", only_identity_like, "B: diag(-1, -1, 1)")
+def test_02_4_wrong_mount(R, t, fragment, name):
+    T_RC = sc.make_transform(R, t)
+    answer = with_mount(sc.transform_points(nb02.T_WR @ T_RC, nb02.POINTS_C), T_RC)
+    assert_wrong("02.4", answer, fragment)
+    assert run_check("02.4", answer).mistake == name
 
 
 def test_02_4_format():
-    assert_wrong("02.4", [True, False], "a list of 7 True/False values")
-    assert_wrong("02.4", ["no"] * 7, "should be True or False")
-    assert_correct("02.4", np.array(TRUTH))
+    assert_wrong("02.4", np.zeros((3, 3)), "hand over two things: (T_RC, points_W)")
+    assert line("02.4", (left_mount(), ...)).startswith("Exercise 02.4: not attempted yet")
+
+
+@pytest.mark.parametrize(("T", "fragment"), [
+    (nb02.T_RC @ nb02.T_WR, "the product is in the wrong order"),
+    (np.linalg.inv(nb02.T_WR @ nb02.T_RC), "you mapped world -> camera"),
+    (nb02.T_WR, "the camera's mount T_RC on the robot is missing"),
+    (nb02.T_RC, "the robot's pose T_WR is missing"),
+])
+def test_02_4_wrong_chain(T, fragment):
+    assert_wrong("02.4", with_mount(sc.transform_points(T, nb02.POINTS_C)), fragment)
+
+
+def test_02_4_rotation_only():
+    R_WC = nb02.T_WR[:3, :3] @ nb02.T_RC[:3, :3]
+    assert_wrong("02.4", with_mount(nb02.POINTS_C @ R_WC.T), "forgot the translations")
+
+
+def test_02_4_points_as_columns():
+    T_WC = nb02.T_WR @ nb02.T_RC
+    columns = T_WC[:3, :3] @ nb02.POINTS_C.T + T_WC[:3, 3:]
+    assert_wrong("02.4", with_mount(columns), "your points are the columns")
+
+
+def test_02_4_homogeneous_rows_are_the_wrong_shape():
+    T_WC = nb02.T_WR @ nb02.T_RC
+    assert_wrong("02.4", with_mount(sc.to_homogeneous(nb02.POINTS_C) @ T_WC.T),
+                 "should have shape (3, 3)")

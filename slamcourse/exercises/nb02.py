@@ -1,10 +1,14 @@
 """Checks of notebook 02, rotation matrices and transforms: ``check("02.k", answer)``.
 
-- 02.1 (derive, book exercise 1) ``(R, gram, det)`` for ``R = Rz(yaw) Ry(pitch) Rx(roll)``:
-  ``R^T R = I`` and ``det R = 1`` with sympy.
-- 02.2 (compute) points seen by a camera on a robot, in the world: ``p_W = T_WR T_RC p_C``.
-- 02.3 (implement) ``invert_transform(T)``: ``[[R^T, -R^T t], [0, 1]]``.
-- 02.4 (predict) which of seven matrices are rotation matrices.
+- 02.1 (derive, book exercise 1) ``euler_zyx_in_so3(yaw, pitch, roll)``: the elementary
+  rotations built by hand, ``R = Rz Ry Rx``, and ``(R, R^T R, det R)`` as sympy computes them;
+  the check proves ``R^T R = I`` and ``det R = 1``.
+- 02.2 (predict) which of six matrices are rotation matrices (none of them is an example of the
+  notebook).
+- 02.3 (implement) ``invert_transform(T)``: ``[[R^T, -R^T t], [0, 1]]``, without a library
+  inverse.
+- 02.4 (compute) a camera looking to the robot's left: its mount ``T_RC`` from its axes, and the
+  points it sees in the world, ``p_W = T_WR T_RC p_C``.
 """
 
 from __future__ import annotations
@@ -28,7 +32,7 @@ from ._framework import (
     is_placeholder,
     student_function,
 )
-from ._symbolic import sympy_answer, vanishes
+from ._symbolic import derived_from, sympy_answer, vanishes
 
 # --- 02.1 -------------------------------------------------------------------------------------
 
@@ -44,17 +48,11 @@ def _numeric(expr, symbols, values) -> np.ndarray:
     return np.array(expr.xreplace(numbers).evalf(), dtype=float)
 
 
-def _euler_symbols():
-    import sympy as sp
-
-    return sp.symbols("yaw pitch roll", real=True)
-
-
 def _diagnose_rotation(R, symbols) -> None:
     """Say which mistake ``R`` (sympy) is, if it is not Rz(yaw) Ry(pitch) Rx(roll)."""
     if R.shape != (3, 3):
         raise NotYetRight(f"R should be a 3x3 matrix, got shape {R.shape}",
-                          "R = sym.rotz(yaw) * sym.roty(pitch) * sym.rotx(roll)")
+                          "R = Rz * Ry * Rx, each a 3x3 sp.Matrix")
     for yaw, pitch, roll in EULER_SAMPLES:
         got = _numeric(R, symbols, (yaw, pitch, roll))
         diagnose(got, rotz(yaw) @ roty(pitch) @ rotx(roll), [
@@ -67,26 +65,42 @@ def _diagnose_rotation(R, symbols) -> None:
         ], f"R at (yaw, pitch, roll) = ({yaw}, {pitch}, {roll})", tol=1e-12)
 
 
+#: The angles' names the check calls the student's function with: the task's, then others, so
+#: that a function that ignores its arguments is noticed.
+EULER_NAMES = (("yaw", "pitch", "roll"), ("alpha", "beta", "gamma"))
+
+
+def _three_parts(result, symbols):
+    """The student's ``(R, gram, det)`` as sympy matrices in ``symbols``."""
+    if not isinstance(result, tuple | list) or len(result) != 3:
+        raise NotYetRight("return three things: (R, gram, det)", "return R, R.T * R, R.det()")
+    names = ", ".join(s.name for s in symbols)
+    return [sympy_answer(part, symbols, f"{what} for the angles {names}")
+            for part, what in zip(result, ("R", "gram", "det"), strict=True)]
+
+
 @exercise("02.1", kind="derive",
-          todo="build R = Rz(yaw) Ry(pitch) Rx(roll) with sympy and hand over "
-               "(R, R.T * R, R.det())",
-          verified="sympy: R = Rz(yaw) Ry(pitch) Rx(roll) has R^T R = I and det R = 1 for all "
-                   "angles, so it is in SO(3)",
-          hint="gram = sp.simplify(R.T * R), det = sp.simplify(R.det())")
+          todo="write euler_zyx_in_so3(yaw, pitch, roll): build Rz, Ry, Rx yourself from their "
+               "columns, multiply them Z-Y-X, and return (R, gram, det) with gram = R^T R and "
+               "det = det R as sympy computes them",
+          verified="sympy: your R = Rz(yaw) Ry(pitch) Rx(roll), built without the library's "
+                   "rotations, has R^T R = I and det R = 1 for all angles, proven on what sympy "
+                   "computed from your R",
+          hint="the columns of Rz(a) are where x, y, z go: [cos a, sin a, 0], "
+               "[-sin a, cos a, 0], [0, 0, 1]",
+          forbidden=("slamcourse.symbolic.rotx", "slamcourse.symbolic.roty",
+                     "slamcourse.symbolic.rotz", "slamcourse.symbolic.euler_zyx_matrix",
+                     "slamcourse.symbolic.rodrigues", "sympy.rot_axis1", "sympy.rot_axis2",
+                     "sympy.rot_axis3", "sympy.rot_ccw_axis1", "sympy.rot_ccw_axis2",
+                     "sympy.rot_ccw_axis3"))
 def check_euler_product_is_rotation(answer):
     import sympy as sp
 
-    if is_placeholder(answer):
-        raise NotAttempted
-    if not isinstance(answer, tuple | list) or len(answer) != 3:
-        raise NotYetRight("hand over three things: (R, gram, det)",
-                          'check("02.1", (R, gram, det))')
-    if any(is_placeholder(part) for part in answer):
-        raise NotAttempted
-    symbols = _euler_symbols()
-    R, gram, det = (sympy_answer(part, symbols, name)
-                    for part, name in zip(answer, ("R", "gram", "det"), strict=True))
-    _diagnose_rotation(R, symbols)
+    f = student_function(answer, "euler_zyx_in_so3")
+    for names in reversed(EULER_NAMES):  # the task's names last: their parts are checked on
+        symbols = sp.symbols(names, real=True)
+        R, gram, det = _three_parts(call(f, *symbols), symbols)
+        _diagnose_rotation(R, symbols)
     if gram.shape != (3, 3):
         raise NotYetRight(f"gram should be the 3x3 matrix R^T R, got shape {gram.shape}",
                           "gram = R.T * R")
@@ -94,62 +108,79 @@ def check_euler_product_is_rotation(answer):
     R_num = rotz(yaw) @ roty(pitch) @ rotx(roll)
     gram_num = _numeric(gram, symbols, EULER_SAMPLES[0])
     diagnose(gram_num, np.eye(3), [
-        Mistake(R_num @ R_num, "gram is R R, not R^T R", "transpose the first factor: R.T * R"),
-        Mistake(R_num + R_num.T, "gram is R + R^T, not R^T R", "multiply: R.T * R"),
+        Mistake(R_num @ R_num, "gram is R R, not R^T R", "transpose the first factor: R.T * R",
+                "no transpose"),
+        Mistake(R_num + R_num.T, "gram is R + R^T, not R^T R", "multiply: R.T * R", "sum"),
     ], "gram at the first sample angles", tol=1e-12)
+    derived_from(gram, symbols, "gram", "gram = R.T * R")
     if not vanishes(gram - sp.eye(3), symbols):
-        raise NotYetRight("gram equals I at sample angles but sympy cannot show it is I for all "
-                          "angles", "simplify it: sp.simplify(R.T * R)")
+        raise NotYetRight("gram equals I at sample angles but not for all angles",
+                          "gram = R.T * R, of the R you return")
     det_num = float(_numeric(det, symbols, EULER_SAMPLES[0]).reshape(-1)[0])
     if len(det) != 1 or not math.isclose(det_num, 1.0, abs_tol=1e-12):
         raise NotYetRight(f"det should be the number det R = 1, got {fmt(det_num)} at the first "
                           "sample angles", "det = R.det()")
+    derived_from(det, symbols, "det", "det = R.det()")
     if not vanishes(det[0] - 1, symbols):
-        raise NotYetRight("det equals 1 at sample angles but sympy cannot show it is 1 for all "
-                          "angles", "simplify it: sp.simplify(R.det())")
+        raise NotYetRight("det equals 1 at sample angles but not for all angles",
+                          "det = R.det(), of the R you return")
 
 
 # --- 02.2 -------------------------------------------------------------------------------------
 
-#: The robot's pose in the world and the camera's pose on the robot (camera z forward = robot x,
-#: camera x right = robot -y, camera y down = robot -z), as given in the notebook's task.
-T_WR = make_transform(rotz(math.radians(60)), [3.0, -1.0, 0.0])
-R_RC = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
-T_RC = make_transform(R_RC, [0.2, 0.0, 0.8])
-#: Points in the camera frame: its own origin, a point on the optical axis, a generic point.
-POINTS_C = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 2.0], [0.5, -0.2, 4.0]])
+#: The candidates of the prediction, in the notebook's order: name, matrix, is it a rotation,
+#: and what to tell a student who predicted the opposite.
+CANDIDATES = [
+    ("A: [[0, 0, -1], [0, 1, 0], [1, 0, 0]]",
+     np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]]), True,
+     "A is a rotation: its columns are perpendicular unit vectors with det +1, the quarter turn "
+     "Ry(-90°) (x goes to z, z to -x)"),
+    ("B: diag(1, -1, -1)", np.diag([1.0, -1.0, -1.0]), True,
+     "B = diag(1, -1, -1) is a rotation: two sign flips give det = +1, the half turn about x"),
+    ("C: [[0.6, 0.8, 0], [0.8, -0.6, 0], [0, 0, 1]]",
+     np.array([[0.6, 0.8, 0.0], [0.8, -0.6, 0.0], [0.0, 0.0, 1.0]]), False,
+     "C has perpendicular unit columns, but det C = -0.36 - 0.64 = -1: a mirror, not a rotation"),
+    ("D: Rz(0.3) rounded to 2 decimals",
+     np.array([[0.96, -0.30, 0.0], [0.30, 0.96, 0.0], [0.0, 0.0, 1.0]]), False,
+     "D's first column has length^2 0.96^2 + 0.3^2 = 1.0116: rounding to 2 decimals leaves "
+     "D^T D off I by 1e-2, far beyond the tolerance (1e-6)"),
+    ("E: Rz(0.3)^T Rx(1.2)^T", rotz(0.3).T @ rotx(1.2).T, True,
+     "E is a rotation: transposes of rotations are rotations, and so are their products "
+     "(SO(3) is a group)"),
+    ("F: Rz(0.3) + Rx(0.2)", rotz(0.3) + rotx(0.2), False,
+     "F, a sum of two rotations, is not a rotation: its columns have length about 2 (rotations "
+     "do not form a vector space)"),
+]
+
+#: What the student reads once a prediction is given: every verdict.
+CANDIDATES_EXPLAINED = "The verdicts: " + "; ".join(
+    f"{name.split(':')[0]} {'is' if truth else 'is not'} a rotation" for name, _, truth, _ in
+    CANDIDATES) + ". A rotation needs both R^T R = I and det R = +1."
 
 
-@exercise("02.2", kind="compute",
-          todo="compute points_W, the three rows of points_C in world coordinates (shape (3, 3))",
-          verified="p_W = T_WR T_RC p_C for the camera's origin, a point on its optical axis and a "
-                   "generic point",
-          hint="T_WC = T_WR @ T_RC; then sc.transform_points(T_WC, points_C)")
-def check_camera_points_in_world(answer):
+@exercise("02.2", kind="predict",
+          todo="set accepted = [True/False for A, B, C, D, E, F]: which are rotation matrices?",
+          verified="your 6 predictions match sc.is_rotation_matrix",
+          hint="check both R^T R = I and det R = +1", reveal=CANDIDATES_EXPLAINED)
+def check_which_are_rotations(answer):
     if is_placeholder(answer):
         raise NotAttempted
-    got = as_result_array(answer, (3, 3), "points_W")
-    T_WC = T_WR @ T_RC
-    expected = transform_points(T_WC, POINTS_C)
-    diagnose(got, expected, [
-        Mistake(transform_points(T_RC @ T_WR, POINTS_C),
-                "you applied T_RC T_WR: the product is in the wrong order",
-                "read the indices: T_WC = T_WR T_RC, the inner R's cancel"),
-        Mistake(transform_points(transform_inverse(T_WC), POINTS_C),
-                "you mapped world -> camera (T_WC^-1); the points are given in the camera frame",
-                "p_W = T_WC p_C, no inverse"),
-        Mistake(POINTS_C @ T_WC[:3, :3].T,
-                "you rotated the points but forgot the translations",
-                "use the full 4x4 transforms (or add t after rotating)"),
-        Mistake(transform_points(T_WR, POINTS_C),
-                "you used T_WR only: the camera's mount T_RC on the robot is missing",
-                "first camera -> robot (T_RC), then robot -> world (T_WR)"),
-        Mistake(transform_points(T_RC, POINTS_C),
-                "your points are in the robot frame (T_RC p_C): the robot's pose T_WR is missing",
-                "then apply T_WR"),
-        Mistake(expected.T, "your points are the columns, not the rows, of points_W",
-                "transpose: one point per row"),
-    ], "for points_W", tol=1e-9)
+    if isinstance(answer, np.ndarray):
+        answer = answer.tolist()
+    if not isinstance(answer, list | tuple) or len(answer) != len(CANDIDATES):
+        raise NotYetRight(f"accepted should be a list of {len(CANDIDATES)} True/False values, "
+                          f"one per matrix A to F, got {fmt(answer)}",
+                          "accepted = [True, False, ...]")
+    for guess, (name, _, truth, why) in zip(answer, CANDIDATES, strict=True):
+        if is_placeholder(guess):
+            raise NotAttempted
+        if not isinstance(guess, bool | np.bool_):
+            raise NotYetRight(f"the prediction for {name} should be True or False, got "
+                              f"{fmt(guess)}", "write True or False for each matrix")
+        if bool(guess) != truth:
+            raise NotYetRight(f"{name}: you predicted {bool(guess)}. {why}",
+                              "check both R^T R = I and det R = +1",
+                              f"{name.split(':')[0]} {'rejected' if truth else 'accepted'}")
 
 
 # --- 02.3 -------------------------------------------------------------------------------------
@@ -171,10 +202,14 @@ def _transform_text(T) -> str:
 
 
 @exercise("02.3", kind="implement",
-          todo="write invert_transform(T), returning [[R^T, -R^T t], [0, 0, 0, 1]] as a 4x4 array",
+          todo="write invert_transform(T), returning the inverse of the 4x4 transform T, built from "
+               "its blocks",
           verified="T^-1 T = I for 5 transforms, incl. the identity, a pure translation and a "
                    "rotation by pi",
-          hint="R, t = T[:3, :3], T[:3, 3]; the inverse has R.T and -R.T @ t")
+          hint="R, t = T[:3, :3], T[:3, 3]; the inverse has R.T and -R.T @ t",
+          forbidden=("numpy.linalg.inv", "numpy.linalg.pinv", "numpy.linalg.solve",
+                     "numpy.linalg.lstsq", "scipy.linalg.inv", "scipy.linalg.solve",
+                     "slamcourse.transform_inverse", "slamcourse.symbolic.transform_inverse"))
 def check_invert_transform(answer):
     f = student_function(answer, "invert_transform")
     for R, t in TRANSFORMS:
@@ -192,55 +227,80 @@ def check_invert_transform(answer):
                     "-R^T t"),
             Mistake(make_transform(R, -R @ t), f"{where}, you kept R: the inverse rotation is R^T",
                     "R^-1 = R^T for a rotation"),
+            Mistake(T.T, f"{where}, you transposed the whole 4x4 matrix: T^T has R^T in its "
+                    "top-left block but t in its bottom row, where [0, 0, 0, 1] belongs",
+                    "only the rotation block is transposed; the last column is -R^T t", "T.T"),
         ], where)
 
 
 # --- 02.4 -------------------------------------------------------------------------------------
 
-#: The candidates of the prediction, in the notebook's order: name, matrix, is it a rotation,
-#: and what to tell a student who predicted the opposite.
-CANDIDATES = [
-    ("A: diag(1, 1, -1)", np.diag([1.0, 1.0, -1.0]), False,
-     "A = diag(1, 1, -1) is orthogonal but det A = -1: a mirror in the xy plane, not a rotation"),
-    ("B: diag(-1, -1, 1)", np.diag([-1.0, -1.0, 1.0]), True,
-     "B = diag(-1, -1, 1) is a rotation: two sign flips give det = +1, it is the half turn "
-     "about z, Rz(pi)"),
-    ("C: 2 Rz(0.3)", 2.0 * rotz(0.3), False,
-     "C = 2 Rz(0.3) has columns of length 2: C^T C = 4 I, not I (and det C = 8)"),
-    ("D: a shear", np.array([[1.0, 0.5, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]), False,
-     "D, the shear, has det D = 1 but its columns are not perpendicular: D^T D != I"),
-    ("E: the cyclic permutation", np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]),
-     True, "E maps x -> y -> z -> x: orthogonal with det +1, the rotation by 120° about [1, 1, 1]"),
-    ("F: x and y swapped", np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]), False,
-     "F swaps x and y: orthogonal, but det F = -1, it turns a right-handed frame into a "
-     "left-handed one"),
-    ("G: -I", -np.eye(3), False,
-     "G = -I is orthogonal, but in 3D det(-I) = (-1)^3 = -1: a point reflection, not a "
-     "rotation (in 2D, -I is the half turn)"),
-]
+#: The robot's pose in the world and the camera's pose on the robot, as the notebook's task
+#: describes them: the camera looks to the robot's left (camera z = robot y), its x (right) is
+#: the robot's forward x and its y (down) the robot's -z; the columns of R_RC are those axes.
+T_WR = make_transform(rotz(math.radians(60)), [3.0, -1.0, 0.0])
+R_RC = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
+T_RC = make_transform(R_RC, [0.1, 0.3, 0.8])
+#: The forward-looking camera of the notebook's section (camera z = robot x): a wrong mount here.
+R_FORWARD = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
+#: Points in the camera frame: its own origin, a point on the optical axis, a generic point.
+POINTS_C = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 2.0], [0.5, -0.2, 4.0]])
 
 
-@exercise("02.4", kind="predict",
-          todo="set accepted = [True/False for A, B, C, D, E, F, G]: which are rotation matrices?",
-          verified="your 7 predictions match sc.is_rotation_matrix: rotations are orthogonal with "
-                   "det +1, so B and E are, the mirror, scaled, shear, swap and -I are not",
-          hint="check both R^T R = I and det R = +1")
-def check_which_are_rotations(answer):
+def _check_mount(value) -> None:
+    """Diagnose the student's T_RC: the camera's axes as columns, its position as t."""
+    got = as_result_array(value, (4, 4), "T_RC")
+    t = T_RC[:3, 3]
+    diagnose(got, T_RC, [
+        Mistake(make_transform(R_RC.T, t), "the rotation of your T_RC has the camera's axes as "
+                "rows: that is R_CR = R_RC^T", "the columns of R_RC are the camera's x, y, z "
+                "written in robot coordinates", "axes as rows"),
+        Mistake(make_transform(R_FORWARD, t), "your T_RC is the forward-looking camera of the "
+                "section (camera z = robot x); this one looks to the left, camera z = robot y",
+                "write each camera axis in robot coordinates: x_C = [1, 0, 0], ...",
+                "forward camera"),
+        Mistake(make_transform(R_RC, R_RC.T @ t), "the translation of your T_RC is the "
+                "position written in camera coordinates; t_RC is written in the robot frame",
+                "t_RC = [0.1, 0.3, 0.8]: ahead, left, up in the robot frame",
+                "translation in camera frame"),
+    ], "for T_RC", tol=1e-9)
+
+
+@exercise("02.4", kind="compute",
+          todo="build T_RC, the left-looking camera's mount, and compute points_W, the three rows "
+               "of points_C in world coordinates; hand over (T_RC, points_W)",
+          verified="T_RC has the camera's axes as columns and its position as t, and "
+                   "p_W = T_WR T_RC p_C for the camera's origin, a point on its optical axis and "
+                   "a generic point",
+          hint="T_WC = T_WR @ T_RC; then sc.transform_points(T_WC, points_C)")
+def check_camera_points_in_world(answer):
     if is_placeholder(answer):
         raise NotAttempted
-    if isinstance(answer, np.ndarray):
-        answer = answer.tolist()
-    if not isinstance(answer, list | tuple) or len(answer) != len(CANDIDATES):
-        raise NotYetRight(f"accepted should be a list of {len(CANDIDATES)} True/False values, "
-                          f"one per matrix A to G, got {fmt(answer)}",
-                          "accepted = [True, False, ...]")
-    for guess, (name, _, truth, why) in zip(answer, CANDIDATES, strict=True):
-        if is_placeholder(guess):
-            raise NotAttempted
-        if not isinstance(guess, bool | np.bool_):
-            raise NotYetRight(f"the prediction for {name} should be True or False, got "
-                              f"{fmt(guess)}", "write True or False for each matrix")
-        if bool(guess) != truth:
-            raise NotYetRight(f"{name}: you predicted {bool(guess)}. {why}",
-                              "check both R^T R = I and det R = +1")
-
+    if not isinstance(answer, tuple | list) or len(answer) != 2:
+        raise NotYetRight("hand over two things: (T_RC, points_W)",
+                          'check("02.4", (T_RC, points_W))')
+    if any(is_placeholder(part) for part in answer):
+        raise NotAttempted
+    _check_mount(answer[0])
+    got = as_result_array(answer[1], (3, 3), "points_W")
+    T_WC = T_WR @ T_RC
+    expected = transform_points(T_WC, POINTS_C)
+    diagnose(got, expected, [
+        Mistake(transform_points(T_RC @ T_WR, POINTS_C),
+                "you applied T_RC T_WR: the product is in the wrong order",
+                "read the indices: T_WC = T_WR T_RC, the inner R's cancel"),
+        Mistake(transform_points(transform_inverse(T_WC), POINTS_C),
+                "you mapped world -> camera (T_WC^-1); the points are given in the camera frame",
+                "p_W = T_WC p_C, no inverse"),
+        Mistake(POINTS_C @ T_WC[:3, :3].T,
+                "you rotated the points but forgot the translations",
+                "use the full 4x4 transforms (or add t after rotating)"),
+        Mistake(transform_points(T_WR, POINTS_C),
+                "you used T_WR only: the camera's mount T_RC on the robot is missing",
+                "first camera -> robot (T_RC), then robot -> world (T_WR)"),
+        Mistake(transform_points(T_RC, POINTS_C),
+                "your points are in the robot frame (T_RC p_C): the robot's pose T_WR is missing",
+                "then apply T_WR"),
+        Mistake(expected.T, "your points are the columns, not the rows, of points_W",
+                "transpose: one point per row"),
+    ], "for points_W", tol=1e-9)
