@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
+import slamcourse as sc
 import slamcourse.exercises.nb03  # noqa: F401 (registers the checks)
 from slamcourse import symbolic as sym
 from slamcourse.exercises import run_check
@@ -102,45 +103,169 @@ def test_rodrigues_does_not_change_the_students_input():
     assert np.array_equal(seen[0], [0.0, 0.0, 2.0])
 
 
-# --- 03.2 trace -------------------------------------------------------------------------------
+def test_rodrigues_library_and_scipy_raise():
+    from scipy.spatial.transform import Rotation
 
-theta = sp.symbols("theta", real=True)
-n1, n2, n3 = sp.symbols("n1 n2 n3", real=True)
-n = sp.Matrix([n1, n2, n3])
+    def via_scipy(axis, angle):
+        return Rotation.from_rotvec(angle * axis / np.linalg.norm(axis)).as_matrix()
+
+    for shortcut in (sc.axis_angle_to_matrix,
+                     lambda axis, angle: sc.rotvec_to_matrix(angle * axis / np.linalg.norm(axis)),
+                     via_scipy):
+        line = run_check("03.1", shortcut)
+        assert line.mistake == "library shortcut", line
+        assert "write the formula" in line
 
 
-def trace_of(factor):
-    R = sp.cos(theta) * sp.eye(3) + factor * n * n.T + sp.sin(theta) * sym.hat(n)
-    return sp.simplify(R.trace().subs(n1**2, 1 - n2**2 - n3**2))
+# --- 03.2 cos θ and sin θ n from the entries of R ------------------------------------------------
+
+def parts(R):
+    return (R.trace() - 1) / 2, sym.vee(R - R.T) / 2
 
 
-def test_trace_reference_and_any_angle_symbol_are_correct():
-    assert line_of("03.2", trace_of(1 - sp.cos(theta))).startswith("Exercise 03.2: correct")
+def test_angle_parts_reference_and_by_entries_are_correct():
+    assert line_of("03.2", parts).startswith("Exercise 03.2: correct")
+
+    def by_entries(R):
+        return ((R[0, 0] + R[1, 1] + R[2, 2] - 1) / 2,
+                [(R[2, 1] - R[1, 2]) / 2, (R[0, 2] - R[2, 0]) / 2, (R[1, 0] - R[0, 1]) / 2])
+
+    assert line_of("03.2", by_entries).startswith("Exercise 03.2: correct")
+
+
+@pytest.mark.parametrize(("cos_of", "fragment", "name"), [
+    (lambda R: (R.trace() + 1) / 2, "(tr R + 1)/2 = cos θ + 1", "plus 1"),
+    (lambda R: R.trace() / 2, "the -1 is missing", "no minus 1"),
+    (lambda R: R.trace() - 1, "tr R - 1 = 2 cos θ: divide by 2", "no half"),
+])
+def test_angle_parts_cosine_mistakes(cos_of, fragment, name):
+    answer = lambda R: (cos_of(R), sym.vee(R - R.T) / 2)  # noqa: E731
+    assert_diagnosis("03.2", answer, fragment)
+    assert run_check("03.2", answer).mistake == name
+
+
+@pytest.mark.parametrize(("sin_of", "fragment", "name"), [
+    (lambda R: sym.vee(R.T - R) / 2, "you took R^T - R", "skew sign"),
+    (lambda R: sym.vee(R - R.T), "divide the skew part by 2", "no half"),
+])
+def test_angle_parts_skew_mistakes(sin_of, fragment, name):
+    answer = lambda R: ((R.trace() - 1) / 2, sin_of(R))  # noqa: E731
+    assert_diagnosis("03.2", answer, fragment)
+    assert run_check("03.2", answer).mistake == name
+
+
+def test_angle_parts_typed_results_are_not_derivations():
+    theta = sp.Symbol("theta", real=True)
+    n = sp.Matrix(sp.symbols("n1 n2 n3", real=True))
+    typed = run_check("03.2", lambda R: (sp.cos(theta), sp.sin(theta) * n))
+    assert "cos_theta contains none of n1, n2, n3" in typed and typed.mistake == "typed result"
     phi = sp.Symbol("phi")
-    assert line_of("03.2", 1 + 2 * sp.cos(phi)).startswith("Exercise 03.2: correct")
+    assert_diagnosis("03.2", lambda R: (1 + 2 * sp.cos(phi), sp.sin(phi) * n),
+                     "symbols the task does not define: phi")
 
 
-def test_trace_without_unit_constraint():
-    R = sp.cos(theta) * sp.eye(3) + (1 - sp.cos(theta)) * n * n.T + sp.sin(theta) * sym.hat(n)
-    assert_diagnosis("03.2", sp.simplify(R.trace()), "still contains n1, n2, n3", "unit vector")
+def test_angle_parts_only_right_for_rodrigues_is_caught():
+    def rodrigues_only(R):
+        theta = sp.Symbol("theta", real=True)
+        c, s_n = parts(R)
+        return c, s_n if R.has(theta) else s_n * 2
+
+    assert_diagnosis("03.2", rodrigues_only, "not (tr R - 1)/2 and (R - R^T)^vee / 2 for a "
+                     "generic matrix")
 
 
-def test_trace_with_lost_minus():
-    assert_diagnosis("03.2", trace_of(1 + sp.cos(theta)), "1 + 4 cos θ", "E1")
-    assert_diagnosis("03.2", trace_of(sp.cos(theta)), "4 cos θ", "as a product")
+def test_angle_parts_format():
+    assert_diagnosis("03.2", lambda R: R.trace(), "expected a pair (cos_theta, sin_theta_n)")
+    assert_diagnosis("03.2", lambda R: (R, R), "cos_theta should be one expression")
 
 
-def test_trace_without_outer_product_term():
-    assert_diagnosis("03.2", trace_of(0), "3 cos θ", "missing")
+# --- 03.3 eigenvector -------------------------------------------------------------------------
 
 
-def test_trace_other_wrong_answers():
-    assert_diagnosis("03.2", 1 + sp.cos(theta), "is not 1 + 2 cos θ", "gives 2, expected 3")
-    assert_diagnosis("03.2", sp.Integer(3), "does not depend on θ")
-    assert_diagnosis("03.2", sp.eye(3), "expected a sympy expression")
+def eigen_right(R):
+    vals, vecs = np.linalg.eig(R)
+    axis = vecs[:, np.argmin(abs(vals - 1))].real
+    axis = axis / np.linalg.norm(axis)
+    if axis @ vee_of_skew(R) < 0:
+        axis = -axis
+    return axis, np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))
 
 
-# --- 03.3 matrix_to_rotvec --------------------------------------------------------------------
+def test_eigen_reference_is_correct():
+    assert line_of("03.3", eigen_right).startswith("Exercise 03.3: correct")
+
+
+def test_eigen_complex_vector():
+    def complex_axis(R):
+        vals, vecs = np.linalg.eig(R)
+        return vecs[:, np.argmin(abs(vals - 1))], np.arccos((np.trace(R) - 1) / 2)
+
+    assert_diagnosis("03.3", complex_axis, "complex", ".real")
+
+
+def test_eigen_wrong_eigenvector():
+    def first_column(R):
+        vals, vecs = np.linalg.eig(R)
+        axis = vecs[:, 0].real
+        return axis / np.linalg.norm(axis), np.arccos((np.trace(R) - 1) / 2)
+
+    assert_diagnosis("03.3", first_column, "not the eigenvector of the eigenvalue 1")
+
+
+def test_eigen_sign_not_fixed():
+    def unsigned(R):
+        vals, vecs = np.linalg.eig(R)
+        axis = vecs[:, np.argmin(abs(vals - 1))].real
+        return axis / np.linalg.norm(axis), np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))
+
+    assert_diagnosis("03.3", unsigned, "gives R^T", "sign")
+
+
+def test_eigen_degrees_and_shape():
+    def degrees(R):
+        axis, angle = eigen_right(R)
+        return axis, np.degrees(angle)
+
+    assert_diagnosis("03.3", degrees, "in degrees")
+    assert_diagnosis("03.3", lambda R: eigen_right(R)[0], "expected a pair (axis, angle)")
+
+
+def test_eigen_library_raises():
+    assert run_check("03.3", sc.matrix_to_axis_angle).mistake == "library shortcut"
+
+
+# --- 03.4 prediction --------------------------------------------------------------------------
+
+
+def test_prediction_right_and_case_insensitive():
+    assert line_of("03.4", ("C", " b")).startswith("Exercise 03.4: correct")
+
+
+@pytest.mark.parametrize(("answer", "fragment"), [
+    (("a", "b"), "worse than 8 digits"),
+    (("b", "b"), "arccos never sees it"),
+    (("d", "b"), "NaN only for arguments beyond"),
+    (("c", "a"), "would need sin θ"),
+    (("c", "c"), "2e-8 / 0 = inf"),
+    (("c", "d"), "does not raise"),
+    (("c", "e"), "not one of the choices"),
+    ("c", "expected two letters"),
+])
+def test_prediction_each_wrong_choice_has_its_diagnosis(answer, fragment):
+    assert_diagnosis("03.4", answer, fragment)
+
+
+def test_prediction_partly_filled_is_not_attempted():
+    assert line_of("03.4", ("c", ...)).startswith("Exercise 03.4: not attempted yet")
+
+
+def test_prediction_explanation_only_after_an_answer():
+    assert run_check("03.4", ...).reveal is None
+    assert run_check("03.4", ("c", "b")).reveal.startswith("What happens: cos(1e-8)")
+    assert "[inf, nan, nan]" not in run_check("03.4", ...).plain()
+
+
+# --- 03.5 matrix_to_rotvec --------------------------------------------------------------------
 
 
 def vee_of_skew(R):
@@ -165,11 +290,11 @@ def robust(R):
 
 
 def test_inverse_reference_is_correct():
-    assert line_of("03.3", robust).startswith("Exercise 03.3: correct")
+    assert line_of("03.5", robust).startswith("Exercise 03.5: correct")
 
 
 def test_inverse_textbook_gives_nan_at_zero():
-    assert_diagnosis("03.3", textbook, "at θ = 0 your result is", "NaN or inf", "θ / sin θ")
+    assert_diagnosis("03.5", textbook, "at θ = 0 your result is", "NaN or inf", "θ / sin θ")
 
 
 def test_inverse_zero_guard_still_loses_tiny_angles():
@@ -179,7 +304,7 @@ def test_inverse_zero_guard_still_loses_tiny_angles():
             return np.zeros(3)
         return theta * vee_of_skew(R) / (2 * np.sin(theta))
 
-    assert_diagnosis("03.3", guarded, "at θ = 1e-09", "the angle came out as 0")
+    assert_diagnosis("03.5", guarded, "at θ = 1e-09", "the angle came out as 0")
 
 
 def test_inverse_textbook_loses_digits_near_pi():
@@ -190,7 +315,7 @@ def test_inverse_textbook_loses_digits_near_pi():
             return w / 2
         return theta * w / (2 * np.sin(theta))
 
-    assert_diagnosis("03.3", small_angle_fixed, "at θ = pi - 1e-07", "length is off", "E6")
+    assert_diagnosis("03.5", small_angle_fixed, "at θ = pi - 1e-07", "length is off", "E6")
 
 
 def test_inverse_skew_axis_fails_at_pi():
@@ -200,12 +325,12 @@ def test_inverse_skew_axis_fails_at_pi():
         theta = np.arctan2(sin_t, cos_t)
         return (0.5 if sin_t == 0 else theta / (2 * sin_t)) * w
 
-    assert_diagnosis("03.3", atan2_only, "at θ = pi you returned", "holds no axis",
+    assert_diagnosis("03.5", atan2_only, "at θ = pi you returned", "holds no axis",
                      "symmetric part")
 
 
 def test_inverse_reversed_axis():
-    assert_diagnosis("03.3", lambda R: robust(R.T), "points the wrong way")
+    assert_diagnosis("03.5", lambda R: robust(R.T), "points the wrong way")
 
 
 def test_inverse_unfixed_sign_near_pi():
@@ -214,90 +339,45 @@ def test_inverse_unfixed_sign_near_pi():
         cos_t = (np.trace(R) - 1) / 2
         return -v if cos_t < -0.5 and v[0] < 0 else v  # symmetric-part axis, sign not fixed
 
-    assert_diagnosis("03.3", unsigned, "at θ = pi - 1e-07", "points the wrong way")
+    assert_diagnosis("03.5", unsigned, "at θ = pi - 1e-07", "points the wrong way")
 
 
 def test_inverse_degrees_and_unit_axis():
-    assert_diagnosis("03.3", lambda R: np.degrees(robust(R)), "in degrees")
+    assert_diagnosis("03.5", lambda R: np.degrees(robust(R)), "in degrees")
 
     def axis_only(R):
         v = robust(R)
         return v / np.linalg.norm(v)
 
-    assert_diagnosis("03.3", axis_only, "returned the unit axis")
+    assert_diagnosis("03.5", axis_only, "returned the unit axis")
 
 
-# --- 03.4 eigenvector -------------------------------------------------------------------------
+def test_inverse_skew_axis_near_pi_is_caught_against_the_40_digit_reference():
+    def skew_axis_except_at_pi(R):
+        w = vee_of_skew(R)
+        sin_t, cos_t = np.linalg.norm(w) / 2, (np.trace(R) - 1) / 2
+        theta = np.arctan2(sin_t, cos_t)
+        if sin_t == 0 and cos_t < 0:
+            return robust(R)
+        return (0.5 if sin_t == 0 else theta / (2 * sin_t)) * w
+
+    line = run_check("03.5", skew_axis_except_at_pi)
+    assert "at θ = pi - 1e-10 you took the axis from w = (R - R^T)^vee" in line, line
+    assert line.mistake == "skew axis near pi"
 
 
-def eigen_right(R):
-    vals, vecs = np.linalg.eig(R)
-    axis = vecs[:, np.argmin(abs(vals - 1))].real
-    axis = axis / np.linalg.norm(axis)
-    if axis @ vee_of_skew(R) < 0:
-        axis = -axis
-    return axis, np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))
+def test_inverse_cases_reach_pi_minus_1e_12_with_exact_matrices():
+    from slamcourse.exercises import nb03
+
+    angles = [angle for _, angle in nb03.INVERSE_CASES]
+    assert np.pi - 1e-10 in angles and np.pi - 1e-12 in angles
+    axis = np.array([0.36, 0.8, -0.48])
+    R = nb03._inverse_case_matrix(axis, np.pi - 1e-12)
+    assert np.linalg.norm(robust(R) - (np.pi - 1e-12) * axis) < 1e-15
 
 
-def test_eigen_reference_is_correct():
-    assert line_of("03.4", eigen_right).startswith("Exercise 03.4: correct")
+def test_inverse_library_raises():
+    from scipy.spatial.transform import Rotation
 
-
-def test_eigen_complex_vector():
-    def complex_axis(R):
-        vals, vecs = np.linalg.eig(R)
-        return vecs[:, np.argmin(abs(vals - 1))], np.arccos((np.trace(R) - 1) / 2)
-
-    assert_diagnosis("03.4", complex_axis, "complex", ".real")
-
-
-def test_eigen_wrong_eigenvector():
-    def first_column(R):
-        vals, vecs = np.linalg.eig(R)
-        axis = vecs[:, 0].real
-        return axis / np.linalg.norm(axis), np.arccos((np.trace(R) - 1) / 2)
-
-    assert_diagnosis("03.4", first_column, "not the eigenvector of the eigenvalue 1")
-
-
-def test_eigen_sign_not_fixed():
-    def unsigned(R):
-        vals, vecs = np.linalg.eig(R)
-        axis = vecs[:, np.argmin(abs(vals - 1))].real
-        return axis / np.linalg.norm(axis), np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))
-
-    assert_diagnosis("03.4", unsigned, "gives R^T", "sign")
-
-
-def test_eigen_degrees_and_shape():
-    def degrees(R):
-        axis, angle = eigen_right(R)
-        return axis, np.degrees(angle)
-
-    assert_diagnosis("03.4", degrees, "in degrees")
-    assert_diagnosis("03.4", lambda R: eigen_right(R)[0], "expected a pair (axis, angle)")
-
-
-# --- 03.5 prediction --------------------------------------------------------------------------
-
-
-def test_prediction_right_and_case_insensitive():
-    assert line_of("03.5", ("C", " b")).startswith("Exercise 03.5: correct")
-
-
-@pytest.mark.parametrize(("answer", "fragment"), [
-    (("a", "b"), "worse than 8 digits"),
-    (("b", "b"), "arccos never sees it"),
-    (("d", "b"), "NaN only for arguments beyond"),
-    (("c", "a"), "would need sin θ"),
-    (("c", "c"), "2e-8 / 0 = inf"),
-    (("c", "d"), "does not raise"),
-    (("c", "e"), "not one of the choices"),
-    ("c", "expected two letters"),
-])
-def test_prediction_each_wrong_choice_has_its_diagnosis(answer, fragment):
-    assert_diagnosis("03.5", answer, fragment)
-
-
-def test_prediction_partly_filled_is_not_attempted():
-    assert line_of("03.5", ("c", ...)).startswith("Exercise 03.5: not attempted yet")
+    for shortcut in (sc.matrix_to_rotvec, lambda R: Rotation.from_matrix(R).as_rotvec()):
+        assert run_check("03.5", shortcut).mistake == "library shortcut"

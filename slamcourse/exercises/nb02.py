@@ -202,8 +202,8 @@ def _transform_text(T) -> str:
 
 
 @exercise("02.3", kind="implement",
-          todo="write invert_transform(T), returning the inverse of the 4x4 transform T, built from "
-               "its blocks",
+          todo="write invert_transform(T), returning the inverse of the 4x4 transform T, "
+               "built from its blocks",
           verified="T^-1 T = I for 5 transforms, incl. the identity, a pure translation and a "
                    "rotation by pi",
           hint="R, t = T[:3, :3], T[:3, 3]; the inverse has R.T and -R.T @ t",

@@ -1,15 +1,17 @@
 r"""Checks of notebook 03, rotation vectors and Rodrigues' formula.
 
 - 03.1 (implement) ``rodrigues(axis, angle)``: Rodrigues' formula; catches R^T, the lost minus
-  of erratum E1 (both readings of ``(1 cos θ)``), degrees and an axis left unnormalised.
-- 03.2 (derive) ``tr R = 1 + 2 cos θ`` with sympy; catches the unit-axis constraint not used
-  and the E1 readings.
-- 03.3 (implement) ``matrix_to_rotvec(R)``, checked at θ = 0, 1e-9, 1, pi - 1e-7 and pi;
-  catches the textbook formula's NaN, its zero angle, its lost digits near pi, the reversed
-  axis, degrees and the axis sign near pi.
-- 03.4 (implement) ``axis_angle_from_eigenvector(R)``: the axis as the eigenvector of the
+  of erratum E1 (both readings of ``(1 cos θ)``), degrees and an axis left unnormalised; the
+  library's and scipy's rotations raise while it runs.
+- 03.2 (derive) ``angle_parts(R)``: cos θ and sin θ n from the entries of a symbolic R, checked
+  on a generic matrix and on Rodrigues' matrix; catches the lost -1 and 1/2 and R^T - R.
+- 03.3 (implement) ``axis_angle_from_eigenvector(R)``: the axis as the eigenvector of the
   eigenvalue 1; catches complex vectors, the wrong eigenvector and the unfixed sign.
-- 03.5 (predict) what the textbook inverse gives at θ = 1e-8.
+- 03.4 (predict) what the textbook inverse gives at θ = 1e-8.
+- 03.5 (implement) ``matrix_to_rotvec(R)``, checked at θ = 0, 1e-9, 1, pi - 1e-7, pi,
+  pi - 1e-10 and pi - 1e-12 against matrices built in 40-digit arithmetic (mpmath); catches the
+  textbook formula's NaN, its zero angle, its lost digits near pi, the axis from the skew part
+  near pi, the reversed axis, degrees and the axis sign near pi.
 """
 
 from __future__ import annotations
@@ -30,8 +32,10 @@ from ._framework import (
     exercise,
     fmt,
     is_placeholder,
+    one_line,
     student_function,
 )
+from ._symbolic import derived_from, sympy_answer
 
 
 def _rodrigues_variant(axis, angle, *, one_minus_cos=None, normalise=True):
@@ -81,7 +85,10 @@ def _rodrigues_mistakes(axis, angle):
 @exercise("03.1", kind="implement",
           todo="write the body of rodrigues(axis, angle) and run the check again",
           verified="rodrigues matches Rodrigues' formula for non-unit axes, θ = 0 and θ = pi",
-          hint="R = cos θ I + (1 - cos θ) n n^T + sin θ n^ with n = axis / |axis|")
+          hint="R = cos θ I + (1 - cos θ) n n^T + sin θ n^ with n = axis / |axis|",
+          forbidden=("slamcourse.axis_angle_to_matrix", "slamcourse.rotvec_to_matrix",
+                     "slamcourse.rotvec_to_quat", "slamcourse.quat_to_matrix",
+                     "scipy.spatial.transform.Rotation", "scipy.linalg.expm"))
 def _check_rodrigues(answer):
     rodrigues = student_function(answer, "rodrigues")
     for axis, angle in RODRIGUES_CASES:
@@ -96,54 +103,196 @@ def _check_rodrigues(answer):
 # --- 03.2 -------------------------------------------------------------------------------------
 
 _THETA = sp.Symbol("theta", real=True)
+_AXIS = sp.Matrix(sp.symbols("n1 n2 n3", real=True))
+
+
+def _on_unit_axis(expr) -> sp.Matrix:
+    """Each entry reduced modulo n1^2 + n2^2 + n3^2 = 1: zero iff it vanishes for a unit axis."""
+    unit = [sum(x**2 for x in _AXIS) - 1]
+    return sp.Matrix(expr).applyfunc(lambda e: sp.reduced(sp.expand(e), unit, *_AXIS)[1])
+
+
+def _angle_parts(f, R, symbols, where):
+    """The student's ``(cos_theta, sin_theta_n)`` for ``R`` as a 1x1 and a 3x1 sympy Matrix."""
+    result = call(f, R)
+    if not (isinstance(result, tuple | list) and len(result) == 2):
+        raise NotYetRight(f"{where}, expected a pair (cos_theta, sin_theta_n), got "
+                          f"{type(result).__name__}", "return cos_theta, sin_theta_n")
+    cos_part = sympy_answer(result[0], symbols, f"cos_theta {where}")
+    sin_part = sympy_answer(result[1], symbols, f"sin_theta_n {where}")
+    if cos_part.shape != (1, 1) or len(sin_part) != 3:
+        raise NotYetRight(f"{where}, cos_theta should be one expression and sin_theta_n a "
+                          f"3-vector, got shapes {cos_part.shape} and {sin_part.shape}",
+                          "cos_theta from the trace, sin_theta_n from the skew part")
+    return cos_part, sin_part.reshape(3, 1)
 
 
 @exercise("03.2", kind="derive",
-          todo="build R with sympy, take its trace and simplify it to a function of θ",
-          verified="tr R = 1 + 2 cos θ (symbolically; 3 at θ = 0, -1 at θ = pi)",
-          hint="tr(cos θ I) = 3 cos θ, tr(n n^T) = n^T n = 1, tr(n^) = 0")
-def _check_trace(answer):
-    if is_placeholder(answer):
-        raise NotAttempted
-    try:
-        expr = sp.sympify(answer)
-    except (sp.SympifyError, TypeError):
-        raise NotYetRight(f"expected a sympy expression in θ, got {type(answer).__name__}",
-                          "trace_R = sp.simplify(R.trace()) with R built from symbols") from None
-    if not isinstance(expr, sp.Expr) or isinstance(expr, sp.MatrixBase):
-        raise NotYetRight(f"expected a sympy expression in θ, got {type(expr).__name__}",
-                          "take the trace of the matrix: R.trace()")
-    symbols = sorted(expr.free_symbols, key=str)
-    if not symbols:
-        raise NotYetRight(f"your answer {expr} does not depend on θ",
-                          "keep θ a symbol: theta = sp.symbols('theta', real=True)")
-    if len(symbols) > 1:
-        names = ", ".join(map(str, symbols))
-        raise NotYetRight(f"your answer still contains {names}: it should depend on θ only",
-                          "n is a unit vector: substitute n1**2 = 1 - n2**2 - n3**2 (or divide "
-                          "out n1**2 + n2**2 + n3**2 = 1) before simplifying")
-    expr = expr.subs(symbols[0], _THETA)
-    c = sp.cos(_THETA)
-    mistakes = [
-        (1 + 4 * c, "you got 1 + 4 cos θ: your R has (1 + cos θ) n n^T, the slide's lost minus "
-                    "(erratum E1)", "the factor of n n^T is (1 - cos θ)"),
-        (4 * c, "you got 4 cos θ: your R reads the slide's (1 cos θ) as a product (erratum E1)",
-         "the factor of n n^T is (1 - cos θ)"),
-        (3 * c, "you got 3 cos θ: the (1 - cos θ) n n^T term is missing",
-         "tr(n n^T) = n^T n = 1 for a unit axis"),
-    ]
-    if sp.simplify(expr - (1 + 2 * c)) == 0:
-        return
-    for value, diagnosis, hint in mistakes:
-        if sp.simplify(expr - value) == 0:
-            raise NotYetRight(diagnosis, hint)
-    raise NotYetRight(f"your trace {expr} is not 1 + 2 cos θ "
-                      f"(at θ = 0 it gives {sp.nsimplify(expr.subs(_THETA, 0))}, expected 3)")
+          todo="write angle_parts(R): for a symbolic 3x3 matrix R return (cos_theta, "
+               "sin_theta_n), expressions in the entries of R",
+          verified="sympy: for a generic matrix your expressions are (tr R - 1)/2 and "
+                   "(R - R^T)^vee / 2, and for Rodrigues' matrix they are cos θ and sin θ n for "
+                   "every unit axis",
+          hint="the trace of Rodrigues' matrix is 3 cos θ + (1 - cos θ) n^T n; the skew part "
+               "R - R^T keeps only the sin θ n^ term")
+def _check_angle_parts(answer):
+    from ..symbolic import matrix, rodrigues, vee
+
+    f = student_function(answer, "angle_parts")
+    symbols = [*_AXIS, _THETA]
+    where = "for Rodrigues' matrix of n = [n1, n2, n3], θ"
+    got_cos, got_sin = _angle_parts(f, rodrigues(_AXIS, _THETA), symbols, where)
+    derived_from(got_cos, _AXIS, "cos_theta", "compute it from the entries of R")
+    c, s_n = sp.cos(_THETA), sp.sin(_THETA) * _AXIS
+    for value, diagnosis, hint, name in [
+        (c + 1, "your cos_theta is (tr R + 1)/2 = cos θ + 1", "tr R = 1 + 2 cos θ", "plus 1"),
+        (c + sp.Rational(1, 2), "your cos_theta is tr R / 2 = cos θ + 1/2: the -1 is missing",
+         "tr R = 1 + 2 cos θ", "no minus 1"),
+        (2 * c, "your cos_theta is tr R - 1 = 2 cos θ: divide by 2", "tr R = 1 + 2 cos θ",
+         "no half"),
+    ]:
+        if _on_unit_axis(got_cos - sp.Matrix([value])) == sp.zeros(1, 1):
+            raise NotYetRight(f"{where}, {diagnosis}", hint, name)
+    if _on_unit_axis(got_cos - sp.Matrix([c])) != sp.zeros(1, 1):
+        raise NotYetRight(f"{where}, your cos_theta {one_line(got_cos[0])} is not cos θ for a "
+                          "unit axis", "take the trace: tr I = 3, tr(n n^T) = n^T n = 1, "
+                          "tr n^ = 0")
+    for value, diagnosis, hint, name in [
+        (-s_n, "your sin_theta_n is -sin θ n: you took R^T - R", "(R - R^T)^vee = 2 sin θ n",
+         "skew sign"),
+        (2 * s_n, "your sin_theta_n is 2 sin θ n: divide the skew part by 2",
+         "(R - R^T)^vee = 2 sin θ n", "no half"),
+    ]:
+        if _on_unit_axis(got_sin - value) == sp.zeros(3, 1):
+            raise NotYetRight(f"{where}, {diagnosis}", hint, name)
+    if _on_unit_axis(got_sin - s_n) != sp.zeros(3, 1):
+        raise NotYetRight(f"{where}, your sin_theta_n is not sin θ n",
+                          "the skew part R - R^T is 2 sin θ n^; its vee is the vector")
+    M = matrix("r")
+    got_cos, got_sin = _angle_parts(f, M, list(M), "for a generic matrix r11 ... r33")
+    if (sp.expand(got_cos[0] - (M.trace() - 1) / 2) != 0
+            or sp.expand(got_sin - vee(M - M.T) / 2) != sp.zeros(3, 1)):
+        raise NotYetRight("your expressions are right for Rodrigues' matrix but not (tr R - 1)/2 "
+                          "and (R - R^T)^vee / 2 for a generic matrix: they must use the entries "
+                          "of R only", "build them from R's trace and R - R^T")
 
 
 # --- 03.3 -------------------------------------------------------------------------------------
 
-#: (unit axis, angle) cases of 03.3, in the order they are tried (θ = 2 catches a unit axis
+#: (unit axis, angle) cases of 03.3: θ = 0 (every axis is fixed), a negative-z axis, θ = pi.
+EIGEN_CASES = (
+    (np.array([1.0, 2.0, -2.0]) / 3.0, 2.0),
+    (np.array([0.0, 0.0, -1.0]), 0.5),
+    (np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0), np.pi),
+    (np.array([1.0, 0.0, 0.0]), 0.0),
+    (np.array([0.36, 0.48, -0.8]), 1e-3),
+)
+
+
+def _split_axis_angle(result, where):
+    """The student's ``(axis, angle)``, with complex axes and wrong shapes diagnosed."""
+    if not (isinstance(result, tuple | list) and len(result) == 2):
+        raise NotYetRight(f"{where}: expected a pair (axis, angle), got {fmt(result)}",
+                          "return axis, angle")
+    axis, angle = result
+    if np.iscomplexobj(np.asarray(axis)) or np.iscomplexobj(np.asarray(angle)):
+        raise NotYetRight(f"{where}: your axis or angle is complex ({fmt(np.asarray(axis).real)}"
+                          " + imaginary parts)",
+                          "np.linalg.eig returns complex arrays: take .real of the eigenvector "
+                          "of the eigenvalue 1 (its imaginary part is 0)")
+    axis = as_result_array(axis, (3,), f"the axis {where}")
+    angle = float(as_result_array(angle, (), f"the angle {where}"))
+    return axis, angle
+
+
+@exercise("03.3", kind="implement",
+          todo="write the body of axis_angle_from_eigenvector(R) and run the check again",
+          verified="the axis is a unit eigenvector of eigenvalue 1 and (axis, angle) rebuilds R, "
+                   "also at θ = 0 and θ = pi",
+          hint="vals, vecs = np.linalg.eig(R); k = np.argmin(abs(vals - 1)); n = vecs[:, k].real",
+          forbidden=("slamcourse.matrix_to_axis_angle", "slamcourse.matrix_to_rotvec",
+                     "scipy.spatial.transform.Rotation"))
+def _check_eigenvector(answer):
+    fn = student_function(answer, "axis_angle_from_eigenvector")
+    for axis, angle in EIGEN_CASES:
+        R = sc.axis_angle_to_matrix(axis, angle)
+        where = f"for θ = {angle:g} about {fmt(axis)}"
+        got_axis, got_angle = _split_axis_angle(call(fn, R), where)
+        if abs(np.linalg.norm(got_axis) - 1.0) > 1e-9:
+            raise NotYetRight(f"{where} your axis {fmt(got_axis)} has length "
+                              f"{np.linalg.norm(got_axis):.6g}, not 1", "normalise it")
+        if not close(R @ got_axis, got_axis, 1e-9):
+            raise NotYetRight(f"{where} R n = {fmt(R @ got_axis)} is not n = {fmt(got_axis)}: "
+                              "that is not the eigenvector of the eigenvalue 1",
+                              "pick the column of vecs whose eigenvalue is closest to 1")
+        if close(got_angle, np.rad2deg(angle), 1e-6) and angle > 0:
+            raise NotYetRight(f"{where} your angle {got_angle:.6g} is in degrees",
+                              "return radians")
+        rebuilt = sc.axis_angle_to_matrix(got_axis, got_angle)
+        if close(rebuilt, R, 1e-9):
+            continue
+        if close(rebuilt, R.T, 1e-9):
+            raise NotYetRight(f"{where} your (axis, angle) gives R^T: the eigenvector's sign is "
+                              "arbitrary, and with the wrong sign the rotation runs backwards",
+                              "flip n when n · (R - R^T)^vee < 0, so that the angle is in [0, pi]")
+        raise NotYetRight(f"{where} your pair rebuilds {fmt(rebuilt)}, not R; angle expected "
+                          f"{angle:.6g}, got {got_angle:.6g}",
+                          "θ = arccos((tr R - 1)/2) (clipped to [-1, 1]) or the atan2 form")
+
+
+# --- 03.4 -------------------------------------------------------------------------------------
+
+_PREDICT_ANSWERS = ("c", "b")
+_PREDICT_DIAGNOSES = (
+    {
+        "a": "(1) it is worse than 8 digits: cos(1e-8) = 1 - 5e-17 rounds to exactly 1.0 in "
+             "float64 (the spacing of floats just below 1 is 1.1e-16), so the angle is lost "
+             "entirely",
+        "b": "(1) the true angle is 1e-8, but arccos never sees it: (tr R - 1)/2 rounds to "
+             "exactly 1.0, and arccos(1.0) = 0",
+        "d": "(1) arccos gives NaN only for arguments beyond ±1; here (tr R - 1)/2 is exactly 1.0",
+    },
+    {
+        "a": "(2) [1, 0, 0] would need sin θ ≈ 1e-8, but θ already came out as 0, so the division "
+             "is by sin 0 = 0",
+        "c": "(2) w = (R - R^T)^vee = [2e-8, 0, 0] is not zero, and it is divided by sin 0 = 0: "
+             "2e-8 / 0 = inf, 0 / 0 = nan",
+        "d": "(2) numpy does not raise on a float division by zero: it warns and returns inf or "
+             "nan, a silent failure that travels on through your program",
+    },
+)
+
+
+@exercise("03.4", kind="predict",
+          todo="set prediction = (letter for question 1, letter for question 2)",
+          verified="(1) the textbook angle is exactly 0.0 and (2) the axis [inf, nan, nan]: "
+                   "float64 cannot see θ = 1e-8 through cos θ",
+          hint="1 - θ²/2 with θ = 1e-8 is 1 - 5e-17; what is the nearest float64?",
+          reveal="What happens: cos(1e-8) = 1 - 5e-17 rounds to 1.0, so tr R = 3.0 exactly and "
+                 "arccos((tr R - 1)/2) = arccos(1.0) = 0.0. Then w = (R - R^T)^vee = [2e-8, 0, 0] "
+                 "is divided by 2 sin 0 = 0: 2e-8/0 = inf, 0/0 = nan, with a RuntimeWarning and "
+                 "no exception. slamcourse's atan2 form returns [1e-8, 0, 0] to full precision.")
+def _check_prediction(answer):
+    if is_placeholder(answer) or (isinstance(answer, tuple | list)
+                                  and any(is_placeholder(a) for a in answer)):
+        raise NotAttempted
+    if not (isinstance(answer, tuple | list) and len(answer) == 2
+            and all(isinstance(a, str) for a in answer)):
+        raise NotYetRight(f"expected two letters, e.g. ('a', 'd'), got {fmt(answer)}",
+                          "prediction = ('x', 'y') with x, y among a, b, c, d")
+    for given, right, diagnoses in zip(answer, _PREDICT_ANSWERS, _PREDICT_DIAGNOSES, strict=True):
+        letter = given.strip().lower()
+        if letter == right:
+            continue
+        if letter in diagnoses:
+            raise NotYetRight(diagnoses[letter])
+        raise NotYetRight(f"{given!r} is not one of the choices a, b, c, d",
+                          "answer with one letter per question")
+
+
+# --- 03.5 -------------------------------------------------------------------------------------
+
+#: (unit axis, angle) cases of 03.5, in the order they are tried (θ = 2 catches a unit axis
 #: returned for θ n, which θ = 1 cannot tell apart).
 INVERSE_CASES = (
     (np.array([1.0, 2.0, 2.0]) / 3.0, 1.0),
@@ -152,6 +301,8 @@ INVERSE_CASES = (
     (np.array([0.6, 0.0, 0.8]), 1e-9),
     (np.array([-0.48, 0.6, 0.64]), np.pi - 1e-7),
     (np.array([0.0, 0.6, -0.8]), np.pi),
+    (np.array([0.64, -0.48, 0.6]), np.pi - 1e-10),
+    (np.array([0.36, 0.8, -0.48]), np.pi - 1e-12),
 )
 
 #: Relative accuracy demanded of the rotation vector (the textbook formula misses it by 1e-2
@@ -159,11 +310,32 @@ INVERSE_CASES = (
 INVERSE_RTOL = 1e-8
 
 
+def _rotvec_to_matrix_mp(v) -> np.ndarray:
+    """Rodrigues' formula in 40-digit arithmetic on the exact float64 ``v``, rounded once.
+
+    The stored matrix is the exact rotation up to the rounding of its entries, so ``v`` is its
+    rotation vector to about 1e-16 relative at every angle, also near pi, where the float64
+    formula's own rounding would already cost digits.
+    """
+    import mpmath
+
+    with mpmath.workdps(40):
+        u = [mpmath.mpf(float(x)) for x in v]
+        angle = mpmath.sqrt(sum(x * x for x in u))
+        n = [x / angle for x in u]
+        c, s = mpmath.cos(angle), mpmath.sin(angle)
+        n_hat = [[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]]
+        return np.array([[float(c * (i == j) + (1 - c) * n[i] * n[j] + s * n_hat[i][j])
+                          for j in range(3)] for i in range(3)])
+
+
 def _inverse_case_matrix(axis, angle):
     """The input matrix of a case; at θ = pi exactly the symmetric ``2 n n^T - I``."""
     if angle == np.pi:
         return 2.0 * np.outer(axis, axis) - np.eye(3)
-    return sc.axis_angle_to_matrix(axis, angle)
+    if angle == 0.0:
+        return np.eye(3)
+    return _rotvec_to_matrix_mp(angle * axis)
 
 
 def _inverse_hint(angle):
@@ -195,6 +367,14 @@ def _check_one_inverse(fn, axis, angle):
     if any(np.linalg.norm(got - c) <= tol for c in candidates):
         return
     norm = np.linalg.norm(got)
+    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    length_ok = abs(norm - angle) <= tol
+    if 3 < angle < np.pi and length_ok and close(got / norm, w / np.linalg.norm(w), 1e-12):
+        raise NotYetRight(f"at {where} you took the axis from w = (R - R^T)^vee: there "
+                          "w = 2 sin θ n is tiny and its rounding errors turn the axis by "
+                          f"{np.linalg.norm(got / norm - axis):.0e}",
+                          "from cos θ < -1/2 on, take the axis from the symmetric part",
+                          "skew axis near pi")
     if angle > 0 and np.linalg.norm(got + expected) <= tol:
         raise NotYetRight(f"at {where} your vector points the wrong way: you returned -v",
                           "w = (R - R^T)^vee = 2 sin θ n; R^T - R gives -n. Near pi, fix the "
@@ -222,119 +402,15 @@ def _check_one_inverse(fn, axis, angle):
                       _inverse_hint(angle))
 
 
-@exercise("03.3", kind="implement",
+@exercise("03.5", kind="implement",
           todo="write the body of matrix_to_rotvec(R) and run the check again",
-          verified="matrix_to_rotvec is accurate to 1e-8 (relative) at θ = 0, 1e-9, 1, pi - 1e-7 "
-                   "and pi",
-          hint="θ = atan2(|w|/2, (tr R - 1)/2) with w = (R - R^T)^vee = 2 sin θ n")
+          verified="matrix_to_rotvec is accurate to 1e-8 (relative) at θ = 0, 1e-9, 1, 2, "
+                   "pi - 1e-7, pi - 1e-10, pi - 1e-12 and pi, against 40-digit references",
+          hint="θ = atan2(|w|/2, (tr R - 1)/2) with w = (R - R^T)^vee = 2 sin θ n",
+          forbidden=("slamcourse.matrix_to_rotvec", "slamcourse.matrix_to_axis_angle",
+                     "slamcourse.matrix_to_quat", "scipy.spatial.transform.Rotation",
+                     "scipy.linalg.logm"))
 def _check_inverse(answer):
     fn = student_function(answer, "matrix_to_rotvec")
     for axis, angle in INVERSE_CASES:
         _check_one_inverse(fn, axis, angle)
-
-
-# --- 03.4 -------------------------------------------------------------------------------------
-
-#: (unit axis, angle) cases of 03.4: θ = 0 (every axis is fixed), a negative-z axis, θ = pi.
-EIGEN_CASES = (
-    (np.array([1.0, 2.0, -2.0]) / 3.0, 2.0),
-    (np.array([0.0, 0.0, -1.0]), 0.5),
-    (np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0), np.pi),
-    (np.array([1.0, 0.0, 0.0]), 0.0),
-    (np.array([0.36, 0.48, -0.8]), 1e-3),
-)
-
-
-def _split_axis_angle(result, where):
-    """The student's ``(axis, angle)``, with complex axes and wrong shapes diagnosed."""
-    if not (isinstance(result, tuple | list) and len(result) == 2):
-        raise NotYetRight(f"{where}: expected a pair (axis, angle), got {fmt(result)}",
-                          "return axis, angle")
-    axis, angle = result
-    if np.iscomplexobj(np.asarray(axis)) or np.iscomplexobj(np.asarray(angle)):
-        raise NotYetRight(f"{where}: your axis or angle is complex ({fmt(np.asarray(axis).real)}"
-                          " + imaginary parts)",
-                          "np.linalg.eig returns complex arrays: take .real of the eigenvector "
-                          "of the eigenvalue 1 (its imaginary part is 0)")
-    axis = as_result_array(axis, (3,), f"the axis {where}")
-    angle = float(as_result_array(angle, (), f"the angle {where}"))
-    return axis, angle
-
-
-@exercise("03.4", kind="implement",
-          todo="write the body of axis_angle_from_eigenvector(R) and run the check again",
-          verified="the axis is a unit eigenvector of eigenvalue 1 and (axis, angle) rebuilds R, "
-                   "also at θ = 0 and θ = pi",
-          hint="vals, vecs = np.linalg.eig(R); k = np.argmin(abs(vals - 1)); n = vecs[:, k].real")
-def _check_eigenvector(answer):
-    fn = student_function(answer, "axis_angle_from_eigenvector")
-    for axis, angle in EIGEN_CASES:
-        R = sc.axis_angle_to_matrix(axis, angle)
-        where = f"for θ = {angle:g} about {fmt(axis)}"
-        got_axis, got_angle = _split_axis_angle(call(fn, R), where)
-        if abs(np.linalg.norm(got_axis) - 1.0) > 1e-9:
-            raise NotYetRight(f"{where} your axis {fmt(got_axis)} has length "
-                              f"{np.linalg.norm(got_axis):.6g}, not 1", "normalise it")
-        if not close(R @ got_axis, got_axis, 1e-9):
-            raise NotYetRight(f"{where} R n = {fmt(R @ got_axis)} is not n = {fmt(got_axis)}: "
-                              "that is not the eigenvector of the eigenvalue 1",
-                              "pick the column of vecs whose eigenvalue is closest to 1")
-        if close(got_angle, np.rad2deg(angle), 1e-6) and angle > 0:
-            raise NotYetRight(f"{where} your angle {got_angle:.6g} is in degrees",
-                              "return radians")
-        rebuilt = sc.axis_angle_to_matrix(got_axis, got_angle)
-        if close(rebuilt, R, 1e-9):
-            continue
-        if close(rebuilt, R.T, 1e-9):
-            raise NotYetRight(f"{where} your (axis, angle) gives R^T: the eigenvector's sign is "
-                              "arbitrary, and with the wrong sign the rotation runs backwards",
-                              "flip n when n · (R - R^T)^vee < 0, so that the angle is in [0, pi]")
-        raise NotYetRight(f"{where} your pair rebuilds {fmt(rebuilt)}, not R; angle expected "
-                          f"{angle:.6g}, got {got_angle:.6g}",
-                          "θ = arccos((tr R - 1)/2) (clipped to [-1, 1]) or the atan2 form")
-
-
-# --- 03.5 -------------------------------------------------------------------------------------
-
-_PREDICT_ANSWERS = ("c", "b")
-_PREDICT_DIAGNOSES = (
-    {
-        "a": "(1) it is worse than 8 digits: cos(1e-8) = 1 - 5e-17 rounds to exactly 1.0 in "
-             "float64 (the spacing of floats just below 1 is 1.1e-16), so the angle is lost "
-             "entirely",
-        "b": "(1) the true angle is 1e-8, but arccos never sees it: (tr R - 1)/2 rounds to "
-             "exactly 1.0, and arccos(1.0) = 0",
-        "d": "(1) arccos gives NaN only for arguments beyond ±1; here (tr R - 1)/2 is exactly 1.0",
-    },
-    {
-        "a": "(2) [1, 0, 0] would need sin θ ≈ 1e-8, but θ already came out as 0, so the division "
-             "is by sin 0 = 0",
-        "c": "(2) w = (R - R^T)^vee = [2e-8, 0, 0] is not zero, and it is divided by sin 0 = 0: "
-             "2e-8 / 0 = inf, 0 / 0 = nan",
-        "d": "(2) numpy does not raise on a float division by zero: it warns and returns inf or "
-             "nan, a silent failure that travels on through your program",
-    },
-)
-
-
-@exercise("03.5", kind="predict",
-          todo="set prediction = (letter for question 1, letter for question 2)",
-          verified="(1) the textbook angle is exactly 0.0 and (2) the axis [inf, nan, nan]: "
-                   "float64 cannot see θ = 1e-8 through cos θ",
-          hint="1 - θ²/2 with θ = 1e-8 is 1 - 5e-17; what is the nearest float64?")
-def _check_prediction(answer):
-    if is_placeholder(answer) or (isinstance(answer, tuple | list)
-                                  and any(is_placeholder(a) for a in answer)):
-        raise NotAttempted
-    if not (isinstance(answer, tuple | list) and len(answer) == 2
-            and all(isinstance(a, str) for a in answer)):
-        raise NotYetRight(f"expected two letters, e.g. ('a', 'd'), got {fmt(answer)}",
-                          "prediction = ('x', 'y') with x, y among a, b, c, d")
-    for given, right, diagnoses in zip(answer, _PREDICT_ANSWERS, _PREDICT_DIAGNOSES, strict=True):
-        letter = given.strip().lower()
-        if letter == right:
-            continue
-        if letter in diagnoses:
-            raise NotYetRight(diagnoses[letter])
-        raise NotYetRight(f"{given!r} is not one of the choices a, b, c, d",
-                          "answer with one letter per question")
