@@ -264,3 +264,12 @@ def test_every_alias_is_blocked_and_restored_even_on_error(shortcut_example):
 
 def test_shortcuts_are_allowed_in_exercises_that_do_not_forbid_them():
     assert run(lambda v: np.linalg.inv(np.eye(3)) @ (2 * v)).status == "correct"
+
+
+def test_introspecting_a_blocked_function_is_no_use(shortcut_example):
+    def introspecting(A):
+        assert not hasattr(np.linalg.inv, "__wrapped__")  # hasattr sees an AttributeError
+        return by_formula(A)
+
+    assert fw.run_check("99.3", introspecting).status == "correct"
+    assert "calls numpy.linalg.inv.__call__" not in fw.run_check("99.3", np.linalg.inv)

@@ -39,6 +39,8 @@ class _Blocked:
         raise ShortcutUsed(self._name)
 
     def __getattr__(self, attribute):
+        if attribute.startswith("__"):  # introspection (hasattr(f, "__wrapped__")), not use
+            raise AttributeError(attribute)
         raise ShortcutUsed(f"{self._name}.{attribute}")
 
 

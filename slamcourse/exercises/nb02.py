@@ -80,9 +80,8 @@ def _three_parts(result, symbols):
 
 
 @exercise("02.1", kind="derive",
-          todo="write euler_zyx_in_so3(yaw, pitch, roll): build Rz, Ry, Rx yourself from their "
-               "columns, multiply them Z-Y-X, and return (R, gram, det) with gram = R^T R and "
-               "det = det R as sympy computes them",
+          todo="write euler_zyx_in_so3(yaw, pitch, roll): build the elementary rotations "
+               "yourself, multiply them Z-Y-X and return (R, gram, det) as the task says",
           verified="sympy: your R = Rz(yaw) Ry(pitch) Rx(roll), built without the library's "
                    "rotations, has R^T R = I and det R = 1 for all angles, proven on what sympy "
                    "computed from your R",
