@@ -44,3 +44,22 @@ def test_each_exercise_has_a_task_cell_with_its_kind(path):
     for exercise_id, *_ in exercises_in(path):
         kind = registry[exercise_id].kind
         assert re.search(rf"Exercise {re.escape(exercise_id)} \({kind}\)", text), exercise_id
+
+
+def _stored_text(path) -> str:
+    """Every text/plain and stream output stored in a notebook, joined."""
+    parts = []
+    for cell in nbformat.read(path, 4).cells:
+        for out in cell.get("outputs", []):
+            parts.append(out.get("text", "") + out.get("data", {}).get("text/plain", ""))
+    return "\n".join(parts)
+
+
+@pytest.mark.parametrize("path", solution_notebooks(), ids=lambda p: p.name)
+def test_an_explanation_shows_in_the_solution_but_never_in_the_student_notebook(path):
+    solved, untouched = _stored_text(path), _stored_text(NOTEBOOKS / path.name)
+    for exercise_id, *_ in exercises_in(path):
+        reveal = load_all()[exercise_id].reveal
+        if reveal is not None:
+            assert reveal in solved, exercise_id
+            assert reveal not in untouched, exercise_id
