@@ -21,11 +21,11 @@ from .. import __version__
 # --- lab and start: the student's work folder -----------------------------------------------
 
 
-def _start_report(work_dir: Path) -> None:
+def _start_report(work_dir: Path, solutions: bool) -> None:
     """Copy the student notebooks into ``work_dir`` (never overwriting) and say what happened."""
     from .start import start
 
-    report = start(work_dir)
+    report = start(work_dir, solutions=solutions)
     for path in report.copied:
         print(f"copied  {path}")
     for path in report.skipped:
@@ -36,8 +36,8 @@ def _start_report(work_dir: Path) -> None:
 def _run_start(args) -> int:
     """``start DIR``: the work folder, and how to open it."""
     work_dir = Path(args.dir)
-    _start_report(work_dir)
-    print(f"Open the course with: python -m slamcourse lab {str(work_dir)!r}")
+    _start_report(work_dir, args.solutions)
+    print(f"Open the course with: python -m slamcourse lab {_quoted(work_dir)}")
     return 0
 
 
@@ -46,24 +46,33 @@ def _run_lab(args) -> int:
     from .lab import DEFAULT_WORK_DIR, run_lab
 
     work_dir = Path(args.dir).expanduser() if args.dir else DEFAULT_WORK_DIR
-    _start_report(work_dir)
-    return run_lab(work_dir, args.jupyter_args)
+    _start_report(work_dir, args.solutions)
+    return run_lab(work_dir)
+
+
+def _quoted(path: Path) -> str:
+    """``path`` as it is typed in a shell: in double quotes if it has a space."""
+    return f'"{path}"' if " " in str(path) else str(path)
 
 
 def _add_start_and_lab(sub) -> None:
     from .lab import DEFAULT_WORK_DIR
+
+    solutions = {"action": "store_true",
+                 "help": "also copy the solved notebooks, into the folder's solutions/"}
 
     p = sub.add_parser("lab", help="open the course in JupyterLab, in your work folder",
                        description="Create or update your work folder (as `start` does: new "
                                    "notebooks are added, none of your files is overwritten), "
                                    "then start JupyterLab there on 00_start_here.ipynb.")
     p.add_argument("dir", nargs="?", metavar="DIR",
-                   help=f"your work folder (default: {DEFAULT_WORK_DIR})")
-    p.add_argument("jupyter_args", nargs=argparse.REMAINDER, metavar="...",
-                   help="further options for jupyter lab, after --, e.g. -- --no-browser")
+                   help=f"your work folder (default: {DEFAULT_WORK_DIR}); JupyterLab's own "
+                        "settings (port, browser) are read from its config files as usual")
+    p.add_argument("--solutions", **solutions)
     p.set_defaults(func=_run_lab)
     p = sub.add_parser("start", help="copy the student notebooks into your work folder")
     p.add_argument("dir", help="your work folder (created if needed)")
+    p.add_argument("--solutions", **solutions)
     p.set_defaults(func=_run_start)
 
 

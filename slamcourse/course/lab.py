@@ -19,21 +19,15 @@ DEFAULT_WORK_DIR = Path.home() / "slam-work"
 FIRST_NOTEBOOK = "00_start_here.ipynb"
 
 
-def lab_command(work_dir: Path, jupyter_args: list[str] = ()) -> list[str]:
-    """The command that starts JupyterLab serving ``work_dir`` and opening its first notebook.
-
-    ``jupyter_args`` are passed on (a leading ``--`` separator is dropped).
-    """
-    extra = list(jupyter_args)
-    if extra[:1] == ["--"]:
-        extra = extra[1:]
+def lab_command(work_dir: Path) -> list[str]:
+    """The command that starts JupyterLab serving ``work_dir`` and opening its first notebook."""
     return [sys.executable, "-m", "jupyterlab", f"--ServerApp.root_dir={work_dir.resolve()}",
-            *extra, FIRST_NOTEBOOK]
+            FIRST_NOTEBOOK]
 
 
-def run_lab(work_dir: Path, jupyter_args: list[str] = ()) -> int:
+def run_lab(work_dir: Path) -> int:
     """Run JupyterLab in ``work_dir`` until it is stopped; return its exit code."""
     try:
-        return subprocess.call(lab_command(work_dir, jupyter_args), cwd=work_dir)
+        return subprocess.call(lab_command(work_dir), cwd=work_dir)
     except KeyboardInterrupt:  # Ctrl-C stops JupyterLab: not an error of this command
         return 0

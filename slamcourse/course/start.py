@@ -3,7 +3,8 @@
 Students work in a copy of the student notebooks, outside the repository, so that updating the
 course (``git pull``) never conflicts with or overwrites their answers. Run again after an update,
 ``start`` adds the notebooks (and data files) that are new and never overwrites a file that
-exists; it says what it copied and what it skipped.
+exists; it says what it copied and what it skipped. With ``--solutions`` it also copies the solved
+notebooks into ``DIR/solutions/`` (to compare with once the exercises are done).
 """
 
 from __future__ import annotations
@@ -23,15 +24,18 @@ class StartReport:
     skipped: list[Path] = field(default_factory=list)
 
 
-def course_files(root: Path) -> list[Path]:
-    """The files a student works with, relative to ``root``: notebooks and their data."""
+def course_files(root: Path, solutions: bool = False) -> list[Path]:
+    """The files a student works with, relative to ``root``: notebooks and their data, and with
+    ``solutions`` the solved notebooks too (``solutions/NN_name.ipynb``)."""
     notebooks = sorted(p.relative_to(root) for p in root.glob("[0-9][0-9]_*.ipynb"))
     data = sorted(p.relative_to(root) for p in (root / "data").glob("*") if p.is_file())
-    return notebooks + data
+    solved = sorted(p.relative_to(root) for p in root.glob("solutions/[0-9][0-9]_*.ipynb"))
+    return notebooks + data + (solved if solutions else [])
 
 
-def start(work_dir: Path, root: Path | None = None) -> StartReport:
-    """Copy the student notebooks and data into ``work_dir``, never overwriting a file.
+def start(work_dir: Path, root: Path | None = None, solutions: bool = False) -> StartReport:
+    """Copy the student notebooks and data (and with ``solutions`` the solved notebooks) into
+    ``work_dir``, never overwriting a file.
 
     Raises
     ------
@@ -43,7 +47,7 @@ def start(work_dir: Path, root: Path | None = None) -> StartReport:
         raise FileNotFoundError(f"the course notebooks are not in {root}; install slamcourse "
                                 "from a checkout of the course (pip install -e .)")
     report = StartReport()
-    for rel in course_files(root):
+    for rel in course_files(root, solutions):
         target = work_dir / rel
         if target.exists():
             report.skipped.append(target)

@@ -9,7 +9,7 @@ import pytest
 
 from slamcourse.course import envcheck
 
-ENVIRONMENT_TXT = Path(__file__).resolve().parent.parent / "environment.txt"
+ENVIRONMENT_TXT = Path(__file__).resolve().parents[2] / "environment.txt"
 COURSE_PACKAGES = ["jupyterlab", "numpy", "matplotlib", "sympy", "nbval", "ipywidgets", "pytest",
                    "hypothesis", "scipy", "mpmath"]
 

@@ -8,9 +8,9 @@ from pathlib import Path
 
 import nbformat
 
-from slamcourse.course import build, site, start
+from slamcourse.course import build, lab, site, start
 
-NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
+NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 
 
 def _fake_course(root: Path) -> Path:
@@ -42,6 +42,26 @@ def test_start_copies_notebooks_and_data_then_never_overwrites(tmp_path):
     assert [p.name for p in second.copied] == ["02_new.ipynb"]
     assert len(second.skipped) == 3
     assert "answer = 41" in mine.read_text()
+
+
+def test_start_with_solutions_adds_the_solved_notebooks_beside_the_data(tmp_path):
+    course = _fake_course(tmp_path / "course")
+    work = tmp_path / "work"
+    start.start(work, root=course)
+    report = start.start(work, root=course, solutions=True)
+    assert sorted(p.relative_to(work).as_posix() for p in report.copied) == [
+        "solutions/00_start_here.ipynb", "solutions/01_first.ipynb"]
+    assert "answer = 42" in (work / "solutions" / "01_first.ipynb").read_text()
+    assert (work / "solutions" / ".." / "data" / "points.txt").is_file()  # data_path's ../data
+
+
+def test_start_and_lab_in_a_folder_with_spaces_and_non_ascii(tmp_path):
+    work = tmp_path / "my work 工作 été"
+    report = start.start(work)
+    assert (work / "00_start_here.ipynb") in report.copied
+    command = lab.lab_command(work)
+    assert f"--ServerApp.root_dir={work.resolve()}" in command  # one argument, no shell
+    assert command[-1] == lab.FIRST_NOTEBOOK and (work / command[-1]).is_file()
 
 
 def test_start_command_says_what_it_skipped(tmp_path):
