@@ -7,42 +7,65 @@ The widget is a thin layer over :func:`slamcourse.convert.convert` and
 
 from __future__ import annotations
 
+import html
+
 from ..convert import FORMS, ConversionError, convert, format_text
+from .widgets import StaticView
 
 
-def calculator_widget(form: str = "euler-zyx", numbers: str = "-30 20 10", degrees: bool = True):
-    """The calculator as an ipywidgets widget: pick a form, type the numbers, read the rest.
+class Calculator(StaticView):
+    """The calculator: pick a form, type the numbers, read the rest.
 
     Every change of the form, the numbers or the angle unit reruns :func:`convert` and shows
     :func:`format_text`, or the reason the input was refused.
 
-    Returns
-    -------
-    ipywidgets.VBox
-        Children: a row with the form (Dropdown), the unit (Checkbox) and the numbers the form
-        takes (HTML); the numbers (Text); the result (HTML).
+    Attributes
+    ----------
+    form, degrees, numbers : ipywidgets.Dropdown, ipywidgets.Checkbox, ipywidgets.Text
+        The input: the form, the angle unit, the numbers.
+    expects : ipywidgets.HTML
+        The numbers the form takes.
+    result : ipywidgets.HTML
+        The printed result, as ``<pre>`` HTML.
+    layout : ipywidgets.VBox
+        A row (form, unit, what the form takes), the numbers and the result.
     """
-    import html
 
-    import ipywidgets as widgets
+    def __init__(self, form: str = "euler-zyx", numbers: str = "-30 20 10", degrees: bool = True):
+        import ipywidgets as widgets
 
-    form_box = widgets.Dropdown(options=list(FORMS), value=form, description="form")
-    degrees_box = widgets.Checkbox(value=degrees, description="angles in degrees")
-    expects = widgets.HTML()
-    numbers_box = widgets.Text(value=numbers, description="numbers",
-                               layout=widgets.Layout(width="60%"))
-    result = widgets.HTML()
+        self.form = widgets.Dropdown(options=list(FORMS), value=form, description="form")
+        self.degrees = widgets.Checkbox(value=degrees, description="angles in degrees")
+        self.expects = widgets.HTML()
+        self.numbers = widgets.Text(value=numbers, description="numbers",
+                                    layout=widgets.Layout(width="60%"))
+        self.result = widgets.HTML()
+        self.layout = widgets.VBox([widgets.HBox([self.form, self.degrees, self.expects]),
+                                    self.numbers, self.result])
+        for box in (self.form, self.numbers, self.degrees):
+            box.observe(self.refresh, names="value")
+        self.refresh()
 
-    def refresh(_change=None):
-        expects.value = f"<code>{form_box.value} {FORMS[form_box.value][0]}</code>"
+    def refresh(self, _change=None) -> None:
+        """Convert the current input and show the result (the observer)."""
+        self.expects.value = f"<code>{self.form.value} {FORMS[self.form.value][0]}</code>"
         try:
-            result_dict = convert(form_box.value, numbers_box.value, degrees=degrees_box.value)
-            text = format_text(result_dict)
+            text = format_text(convert(self.form.value, self.numbers.value,
+                                       degrees=self.degrees.value))
         except ConversionError as exc:
             text = f"refused: {exc}"
-        result.value = f"<pre>{html.escape(text)}</pre>"
+        self.result.value = f"<pre>{html.escape(text)}</pre>"
 
-    for box in (form_box, numbers_box, degrees_box):
-        box.observe(refresh, names="value")
-    refresh()
-    return widgets.VBox([widgets.HBox([form_box, degrees_box, expects]), numbers_box, result])
+    def static_bundle(self) -> dict[str, str]:
+        """The input and its result as HTML text."""
+        unit = "degrees" if self.degrees.value else "radians"
+        return {"text/html": f"<p>calculator: <code>{self.form.value} "
+                             f"{html.escape(self.numbers.value)}</code> ({unit})</p>"
+                             f"{self.result.value}"}
+
+
+def calculator_widget(form: str = "euler-zyx", numbers: str = "-30 20 10",
+                      degrees: bool = True) -> Calculator:
+    """The calculator of notebook 07 (a :class:`Calculator`): display it as a cell's last
+    expression; renderers without a kernel show its first result as text."""
+    return Calculator(form, numbers, degrees)

@@ -26,7 +26,7 @@ from .._validation import as_array, check_positive
 from ..euler import euler_zyx_to_matrix
 from ..rotation import rotx, roty, rotz
 from ..skew import hat
-from .widgets import Slider, SliderView, figure_png
+from .widgets import Slider, SliderView, figure_png, fixed
 
 #: How close to pitch = ±90° the readout warns of gimbal lock (radians, = 1°).
 LOCK_MARGIN = np.deg2rad(1.0)
@@ -152,7 +152,7 @@ def gimbal_readout(yaw, pitch, roll, lock_margin=LOCK_MARGIN, rank_tol=RANK_TOL)
 def readout_html(readout: GimbalReadout) -> str:
     """The readout as a small HTML block: the matrix, the rank line, and the lock warning."""
     rows = "".join(
-        "<tr>" + "".join(f"<td style='padding:0 6px;text-align:right'>{x + 0.0:.4f}</td>"
+        "<tr>" + "".join(f"<td style='padding:0 6px;text-align:right'>{fixed(x)}</td>"
                          for x in row) + "</tr>"
         for row in readout.R
     )
@@ -217,8 +217,8 @@ def gimbal_widget(yaw=30.0, pitch=20.0, roll=10.0):
 
     Returns
     -------
-    ipywidgets.HBox
-        Display it (make it the last expression of a cell). Its observers live in a
-        :class:`GimbalView`; use that class to reach the sliders from code.
+    GimbalView
+        Display it (make it the last expression of a cell): the widget, with a PNG of its figure
+        (as displayed) for renderers without a kernel. Its ``sliders`` are reachable from code.
     """
-    return GimbalView(yaw, pitch, roll).layout
+    return GimbalView(yaw, pitch, roll)

@@ -46,6 +46,10 @@ def _is_3d(ax) -> bool:
     return getattr(ax, "name", "") == "3d"
 
 
+#: Most ticks on one axis of a 3D plot (matplotlib's default puts 9 on [-1, 1]).
+MAX_3D_TICKS = 5
+
+
 def new_3d_axes(fig=None, position=111, title=None, labels=("x", "y", "z")):
     """Add a 3D axes with labelled x, y, z axes to ``fig`` (a new figure if None).
 
@@ -63,8 +67,12 @@ def new_3d_axes(fig=None, position=111, title=None, labels=("x", "y", "z")):
     Returns
     -------
     mpl_toolkits.mplot3d.axes3d.Axes3D
-        The new axes (its figure is ``ax.figure``).
+        The new axes (its figure is ``ax.figure``). Each axis has at most
+        :data:`MAX_3D_TICKS` ticks, whatever its limits, so that the labels stay legible in a
+        panel of a multi-panel figure.
     """
+    from matplotlib.ticker import MaxNLocator
+
     if fig is None:
         import matplotlib.pyplot as plt
 
@@ -74,6 +82,8 @@ def new_3d_axes(fig=None, position=111, title=None, labels=("x", "y", "z")):
     ax.set_xlabel(labels[0])
     ax.set_ylabel(labels[1])
     ax.set_zlabel(labels[2])
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(MaxNLocator(nbins=MAX_3D_TICKS - 1))
     if title is not None:
         ax.set_title(title)
     return ax

@@ -29,7 +29,7 @@ import numpy as np
 from .._validation import as_array, check_positive
 from ..convert import convert
 from ..transform import make_transform
-from .widgets import Slider, SliderView, figure_png
+from .widgets import Slider, SliderView, figure_png, fixed
 
 #: Slider limits: angles in degrees (yaw, roll in [-180, 180], pitch in [-90, 90]), x, y, z in
 #: metres.
@@ -127,14 +127,14 @@ def pose_readout(yaw, pitch, roll, x, y, z) -> PoseReadout:
 
 def _numbers(values, decimals: int = 4) -> str:
     """``[a, b, c]`` with fixed decimals and no ``-0.0000``."""
-    return "[" + ", ".join(f"{round(float(v), decimals) + 0.0:.{decimals}f}" for v in values) + "]"
+    return "[" + ", ".join(fixed(v, decimals) for v in values) + "]"
 
 
 def pose_readout_html(readout: PoseReadout) -> str:
     """The readout as a small HTML block: T as a table, then one line per representation."""
     rows = "".join(
         "<tr>" + "".join(f"<td style='padding:0 6px;text-align:right'>"
-                         f"{round(float(v), 4) + 0.0:.4f}</td>" for v in row) + "</tr>"
+                         f"{fixed(v)}</td>" for v in row) + "</tr>"
         for row in readout.T
     )
     yaw, pitch, roll = np.rad2deg(readout.euler)
@@ -250,8 +250,8 @@ def pose_viewer(yaw=30.0, pitch=20.0, roll=10.0, x=1.2, y=0.8, z=1.0):
 
     Returns
     -------
-    ipywidgets.HBox
-        Display it (make it the last expression of a cell). Its observers live in a
-        :class:`PoseView`; use that class to reach the sliders from code.
+    PoseView
+        Display it (make it the last expression of a cell): the widget, with a PNG of its figure
+        (as displayed) for renderers without a kernel. Its ``sliders`` are reachable from code.
     """
-    return PoseView(yaw, pitch, roll, x, y, z).layout
+    return PoseView(yaw, pitch, roll, x, y, z)

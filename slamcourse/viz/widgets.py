@@ -6,6 +6,12 @@ a column of ``ipywidgets.FloatSlider`` with an ``ipywidgets.HTML`` readout under
 :meth:`SliderView.render` returns the new readout and figure. The figure is drawn with
 :func:`figure_png` on a pyplot-free matplotlib ``Figure`` (Agg canvas), so it works whatever the
 backend and leaves no open figure behind, in JupyterLab and in tests alike.
+
+Where no widget can be drawn (GitHub, nbviewer, ``slamcourse site``, and JupyterLab before the
+notebook is run, as long as it is not trusted) a view must still show something: every view is a
+:class:`StaticView`, whose output carries, beside the widget, a static form of its state when it
+was displayed (a PNG of the figure for a :class:`SliderView`). A renderer with a live kernel
+shows the widget; one without shows the picture.
 """
 
 from __future__ import annotations
@@ -14,6 +20,18 @@ import base64
 import io
 from collections.abc import Callable
 from dataclasses import dataclass
+
+#: Width of the sliders and of the readout under them (CSS).
+CONTROLS_WIDTH = "340px"
+#: Width and height of the figure beside them (CSS): the PNG of :func:`figure_png`, 4.8 in at
+#: 80 dpi, is 384 px square.
+FIGURE_WIDTH = "400px"
+
+
+def fixed(x: float, decimals: int = 4) -> str:
+    """``x`` with ``decimals`` decimals for a readout; ``-0.0000`` (a tiny negative number, or
+    -0) is shown as ``0.0000``."""
+    return f"{round(float(x), decimals) + 0.0:.{decimals}f}"
 
 
 def figure_png(draw: Callable, title: str | None = None,
@@ -44,7 +62,24 @@ class Slider:
     readout_format: str = ".1f"
 
 
-class SliderView:
+class StaticView:
+    """An interactive view that is displayed with a static form of its state beside it.
+
+    Subclasses set ``layout`` (the widget to display) and implement :meth:`static_bundle`.
+    """
+
+    layout = None
+
+    def static_bundle(self) -> dict[str, str]:
+        """The static form of the current state: MIME type -> data, as in a notebook output."""
+        raise NotImplementedError
+
+    def _repr_mimebundle_(self, **kwargs) -> dict:
+        """One output: the widget view (and its ``text/plain``) plus :meth:`static_bundle`."""
+        return {**self.layout._repr_mimebundle_(**kwargs), **self.static_bundle()}
+
+
+class SliderView(StaticView):
     """Sliders, a live readout and a figure; subclasses say what to show in :meth:`render`.
 
     Attributes
@@ -55,8 +90,11 @@ class SliderView:
         The readout of the current values.
     figure : ipywidgets.Output
         Holds one PNG, replaced on every change.
+    png : bytes
+        That PNG.
     layout : ipywidgets.HBox
-        Sliders and readout on the left, the figure on the right: display this.
+        Sliders and readout on the left, the figure on the right. Display the view itself (it
+        shows this layout, with the PNG as its static form).
     """
 
     def __init__(self, spec: dict[str, Slider], start: dict[str, float]):
@@ -67,15 +105,20 @@ class SliderView:
                 value=start[name], min=s.low, max=s.high, step=s.step,
                 description=f"{name} ({s.unit})", continuous_update=False,
                 readout_format=s.readout_format, style={"description_width": "80px"},
-                layout=widgets.Layout(width="340px"),
+                layout=widgets.Layout(width=CONTROLS_WIDTH),
             )
             for name, s in spec.items()
         }
-        self.readout = widgets.HTML()
-        self.figure = widgets.Output(layout=widgets.Layout(width="400px", height="400px"))
-        self.layout = widgets.HBox(
-            [widgets.VBox([*self.sliders.values(), self.readout]), self.figure]
-        )
+        # the figure keeps its size (flex none) and the readout wraps within the sliders' width,
+        # so a long line (the gimbal-lock warning) never squeezes the figure
+        self.readout = widgets.HTML(layout=widgets.Layout(width=CONTROLS_WIDTH))
+        self.figure = widgets.Output(layout=widgets.Layout(
+            width=FIGURE_WIDTH, min_width=FIGURE_WIDTH, height=FIGURE_WIDTH, flex="none"))
+        self.layout = widgets.HBox([
+            widgets.VBox([*self.sliders.values(), self.readout],
+                         layout=widgets.Layout(width=CONTROLS_WIDTH, flex="none")),
+            self.figure,
+        ])
         for slider in self.sliders.values():
             slider.observe(self.update, names="value")
         self.update()
@@ -90,11 +133,14 @@ class SliderView:
 
     def update(self, change=None) -> None:
         """Recompute the readout and redraw the figure from the sliders (the observer)."""
-        html, png = self.render()
+        html, self.png = self.render()
         self.readout.value = html
         self.figure.outputs = ({
             "output_type": "display_data",
-            "data": {"image/png": base64.b64encode(png).decode("ascii"),
-                     "text/plain": f"<{type(self).__name__} figure>"},
+            "data": {**self.static_bundle(), "text/plain": f"<{type(self).__name__} figure>"},
             "metadata": {},
         },)
+
+    def static_bundle(self) -> dict[str, str]:
+        """The figure of the current values as a base64 PNG."""
+        return {"image/png": base64.b64encode(self.png).decode("ascii")}

@@ -110,6 +110,12 @@ def test_site_has_every_page_and_every_internal_link_resolves(tmp_path):
             target = (page.parent / href.split("#")[0]).resolve()
             assert target.is_file(), f"{page.name}: broken link {href}"
         if page.name != "index.html":
-            assert "mathjax" in text.lower(), f"{page.name} does not load MathJax"
+            assert f'<script src="{site.MATHJAX_URL}"' in text, f"{page.name}: no local MathJax"
+        loaded = re.findall(r'<(?:script|link|img)[^>]*(?:src|href)="([^"]+)"', text)
+        assert [url for url in loaded if re.match(r"^(https?:)?//", url)] == [], page.name
+        assert "application/vnd.jupyter.widget-state+json" not in text, page.name
+        assert "Box(children=" not in text, f"{page.name}: a widget shown as its text repr"
+    assert (tmp_path / site.MATHJAX_URL.split("?")[0]).is_file()
+    assert (tmp_path / "mathjax" / "config" / "TeX-AMS-MML_HTMLorMML-full.js").is_file()
     index = (tmp_path / "index.html").read_text()
     assert index.index("00_start_here.html") < index.index("01_points_vectors_frames.html")

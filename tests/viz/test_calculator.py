@@ -8,7 +8,7 @@ from slamcourse.viz.calculator import calculator_widget
 
 
 def test_widget_shows_the_calculator_and_updates():
-    box = calculator_widget()
+    box = calculator_widget().layout
     form_box, degrees_box, expects = box.children[0].children
     numbers_box, result = box.children[1:]
     shown = html.unescape(result.value)
@@ -25,3 +25,13 @@ def test_widget_shows_the_calculator_and_updates():
     form_box.value = "euler-zyx"
     numbers_box.value = "1.5707963267948966 0 0"
     assert "yaw 90.000000" in result.value
+
+
+def test_the_output_carries_the_widget_and_the_first_result_as_html():
+    calculator = calculator_widget("quat", "0.7071068 0 0 0.7071068")
+    bundle = calculator._repr_mimebundle_()
+    assert bundle["application/vnd.jupyter.widget-view+json"]["model_id"] == \
+        calculator.layout.model_id
+    assert bundle["text/html"].startswith("<p>calculator: <code>quat 0.7071068 0 0 0.7071068")
+    assert bundle["text/html"].endswith(calculator.result.value)
+    assert "yaw 90.000000" in html.unescape(bundle["text/html"])

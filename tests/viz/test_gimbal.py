@@ -120,6 +120,13 @@ def test_png_is_an_image_and_leaves_no_pyplot_figure():
     assert plt.get_fignums() == before
 
 
+def test_readout_never_shows_minus_zero():
+    yaw, pitch, roll = np.radians([150.0, 90.0, 10.0])   # cos(pitch) ~ 6e-17: tiny negative entries
+    assert sc.euler_zyx_to_matrix(yaw, pitch, roll)[0, 0] < 0
+    html = readout_html(gimbal_readout(yaw, pitch, roll))
+    assert "-0.0000" not in html and html.count(">0.0000<") >= 2
+
+
 def shown_png(view):
     (output,) = view.figure.outputs
     assert output["output_type"] == "display_data"
@@ -127,7 +134,7 @@ def shown_png(view):
 
 
 def test_widget_layout_sliders_readout_and_figure():
-    box = gimbal_widget(10.0, 20.0, 30.0)
+    box = gimbal_widget(10.0, 20.0, 30.0).layout
     assert isinstance(box, widgets.HBox)
     controls, figure = box.children
     sliders, readout = controls.children[:3], controls.children[3]
@@ -138,6 +145,17 @@ def test_widget_layout_sliders_readout_and_figure():
     assert (sliders[0].min, sliders[0].max) == (-180.0, 180.0)
     assert isinstance(readout, widgets.HTML) and "R = Rz(yaw) Ry(pitch) Rx(roll)" in readout.value
     assert isinstance(figure, widgets.Output) and len(figure.outputs) == 1
+
+
+def test_the_output_carries_the_widget_and_a_png_of_the_figure_as_displayed():
+    view = gimbal_widget(10.0, 20.0, 30.0)
+    bundle = view._repr_mimebundle_()
+    assert bundle["application/vnd.jupyter.widget-view+json"]["model_id"] == view.layout.model_id
+    assert bundle["text/plain"].startswith("HBox(")
+    png = base64.b64decode(bundle["image/png"])
+    assert png == shown_png(view) == gimbal_png(*np.radians([10.0, 20.0, 30.0]))
+    view.sliders["pitch"].value = 90.0
+    assert base64.b64decode(view._repr_mimebundle_()["image/png"]) == shown_png(view) != png
 
 
 def test_moving_a_slider_updates_readout_and_redraws():

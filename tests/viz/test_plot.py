@@ -67,6 +67,17 @@ def test_import_slamcourse_does_not_load_matplotlib():
     assert out.stdout.strip() == "False"
 
 
+def test_new_3d_axes_keeps_ticks_few_whatever_the_limits(ax3d):
+    from matplotlib.figure import Figure
+
+    for ax in (ax3d, plot.new_3d_axes(Figure(figsize=(12, 4.6)), (1, 3, 2))):
+        for limits in ((-1, 1), (-3.7, 12.2)):
+            ax.set_xlim(*limits), ax.set_ylim(*limits), ax.set_zlim(*limits)
+            for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+                ticks = [t for t in axis.get_ticklocs() if limits[0] <= t <= limits[1]]
+                assert 3 <= len(ticks) <= plot.MAX_3D_TICKS
+
+
 def test_new_3d_axes_is_labelled_3d(ax3d):
     assert ax3d.name == "3d"
     assert (ax3d.get_xlabel(), ax3d.get_ylabel(), ax3d.get_zlabel()) == ("x", "y", "z")

@@ -130,7 +130,10 @@ def test_viewer_sliders_have_the_documented_limits():
         assert (slider.min, slider.max) == SLIDER_LIMITS[name]
     assert view.sliders["yaw"].description == "yaw (deg)"
     assert view.sliders["x"].description == "x (m)"
-    assert type(pose_viewer()).__name__ == "HBox"
+    viewer = pose_viewer()
+    assert type(viewer.layout).__name__ == "HBox"
+    assert set(viewer._repr_mimebundle_()) == {
+        "text/plain", "application/vnd.jupyter.widget-view+json", "image/png"}
 
 
 def test_moving_a_slider_updates_readout_and_figure():
