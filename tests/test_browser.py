@@ -243,8 +243,10 @@ def _wait_for_new_figure(page, before: str) -> None:
 
 def test_chinese_glossary_term_is_drawn_with_a_real_glyph(browser, jupyterlab):
     with _notebook(browser, jupyterlab, "00_start_here.ipynb") as page:
+        # true when the font is installed, but also for a family the page never declared: the
+        # widths below are what prove the glyphs
         assert page.evaluate("() => document.fonts.check('16px \"Noto Sans CJK SC\"')")
-        widths = page.evaluate("""([term, missing]) => {
+        measured = page.evaluate("""([term, missing]) => {
             const cell = [...document.querySelectorAll('.jp-RenderedMarkdown td')]
                 .find(td => td.innerText.trim() === term);
             if (!cell) return null;
@@ -256,11 +258,13 @@ def test_chinese_glossary_term_is_drawn_with_a_real_glyph(browser, jupyterlab):
                 span.remove();
                 return w;
             };
-            return [width(term), width(missing.repeat(term.length))];
+            return [width(term), width(missing.repeat(term.length)),
+                    parseFloat(getComputedStyle(cell).fontSize)];
         }""", [CHINESE_TERM, MISSING_GLYPH])
-        assert widths is not None, f"{CHINESE_TERM} not found in 00's glossary"
-        term, boxes = widths
-        assert term > 0 and abs(term - boxes) > 1, f"{CHINESE_TERM} drawn as missing glyphs"
+        assert measured is not None, f"{CHINESE_TERM} not found in 00's glossary"
+        term, boxes, em = measured
+        assert abs(term - boxes) > 1, f"{CHINESE_TERM} drawn as missing-glyph boxes"
+        assert abs(term - len(CHINESE_TERM) * em) < 1  # CJK glyphs are full width: 1 em each
 
 
 def test_gimbal_notebook_before_and_after_run(browser, jupyterlab, tmp_path):
