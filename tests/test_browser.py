@@ -12,7 +12,8 @@ or Google Chrome. What a student would see is checked:
   the pitch slider moved to 90 deg changes the readout, redraws the figure and shows the
   gimbal-lock warning, and the figure stays at least 350 px wide;
 - 06, after Run All: the pose viewer's sliders redraw it;
-- 04 and 06: no rendered markdown table is wider than its cell, at 1400 px with the file
+- 07, before Run: the calculator cell shows its first result;
+- 04, 06 and 07: no rendered markdown table is wider than its cell, at 1400 px with the file
   browser open;
 - a page of ``slamcourse site``, served locally with every other request blocked, shows math.
 
@@ -200,7 +201,7 @@ def _notebook(browser, jupyterlab, notebook: str):
     base, token = jupyterlab
     page = browser.new_page(viewport=VIEWPORT)
     try:
-        page.goto(f"{base}/lab/tree/{notebook}?token={token}")
+        page.goto(f"{base}/lab/tree/{notebook}?reset&token={token}")  # no tab of a test before
         page.wait_for_function(IDLE, timeout=120_000)
         page.wait_for_selector(".jp-MarkdownCell .jp-RenderedMarkdown", timeout=60_000)
         yield page
@@ -305,6 +306,16 @@ def test_pose_viewer_notebook(browser, jupyterlab, tmp_path):
         _move_slider(page, "yaw", "ArrowRight", presses=4)
         _wait_for_new_figure(page, before)
         page.screenshot(path=str(tmp_path / "06-slider-moved.png"))
+        assert overflowing == [], f"markdown tables wider than their cell: {overflowing}"
+
+
+def test_summary_notebook_before_run(browser, jupyterlab):
+    with _notebook(browser, jupyterlab, "07_summary_conversions.ipynb") as page:
+        calculator = page.locator(".jp-CodeCell", has_text="calculator_widget()").last
+        calculator.scroll_into_view_if_needed()
+        shown = calculator.locator(".jp-OutputArea-output").last.inner_text()
+        assert "calculator: euler-zyx -30 20 10" in shown and "Box(children=" not in shown
+        overflowing = page.evaluate(OVERFLOWING_TABLES)
         assert overflowing == [], f"markdown tables wider than their cell: {overflowing}"
 
 
