@@ -210,7 +210,14 @@ def make_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Parse ``argv`` and run the subcommand; return its exit code."""
+    """Parse ``argv`` and run the subcommand; return its exit code.
+
+    Output never fails on a character the console cannot encode (a non-ASCII folder name printed
+    to a Windows pipe in cp1252): such characters are written as backslash escapes.
+    """
+    for stream in (sys.stdout, sys.stderr):
+        if hasattr(stream, "reconfigure"):
+            stream.reconfigure(errors="backslashreplace")
     parser = make_parser()
     args = parser.parse_args(argv)
     if args.command is None:

@@ -1,5 +1,6 @@
 """Student work is never lost (start, build) and the static site is complete (site)."""
 
+import os
 import re
 import subprocess
 import sys
@@ -62,6 +63,16 @@ def test_start_and_lab_in_a_folder_with_spaces_and_non_ascii(tmp_path):
     command = lab.lab_command(work)
     assert f"--ServerApp.root_dir={work.resolve()}" in command  # one argument, no shell
     assert command[-1] == lab.FIRST_NOTEBOOK and (work / command[-1]).is_file()
+
+
+def test_start_command_in_a_non_ascii_folder_on_a_console_that_cannot_print_it(tmp_path):
+    work = tmp_path / "工作 été"
+    env = dict(os.environ, PYTHONIOENCODING="cp1252")   # what a Windows pipe may be
+    done = subprocess.run([sys.executable, "-m", "slamcourse", "start", str(work)], env=env,
+                          capture_output=True)
+    assert done.returncode == 0, done.stderr.decode("cp1252", "replace")
+    assert (work / "00_start_here.ipynb").is_file()
+    assert b"\\u5de5\\u4f5c \xe9t\xe9" in done.stdout   # cp1252 has é, not 工作
 
 
 def test_start_command_says_what_it_skipped(tmp_path):
