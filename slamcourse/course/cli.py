@@ -21,16 +21,17 @@ from .. import __version__
 # --- lab and start: the student's work folder -----------------------------------------------
 
 
-def _start_report(work_dir: Path, solutions: bool) -> None:
-    """Copy the student notebooks into ``work_dir`` (never overwriting) and say what happened."""
+def _start_report(work_dir: Path, solutions: bool, list_kept: bool = True) -> None:
+    """Copy the student notebooks into ``work_dir`` (never overwriting) and say what happened:
+    each file copied, and each file kept unless not ``list_kept``."""
     from .start import start
 
     report = start(work_dir, solutions=solutions)
     for path in report.copied:
         print(f"copied  {path}")
-    for path in report.skipped:
+    for path in report.skipped if list_kept else []:
         print(f"skipped {path} (exists: your version is kept)")
-    print(f"{len(report.copied)} copied, {len(report.skipped)} kept.")
+    print(f"{len(report.copied)} copied, {len(report.skipped)} kept (yours) in {work_dir}")
 
 
 def _run_start(args) -> int:
@@ -46,7 +47,7 @@ def _run_lab(args) -> int:
     from .lab import DEFAULT_WORK_DIR, run_lab
 
     work_dir = Path(args.dir).expanduser() if args.dir else DEFAULT_WORK_DIR
-    _start_report(work_dir, args.solutions)
+    _start_report(work_dir, args.solutions, list_kept=False)
     return run_lab(work_dir)
 
 
