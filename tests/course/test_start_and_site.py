@@ -1,5 +1,6 @@
 """Student work is never lost (start, build) and the static site is complete (site)."""
 
+import os
 import re
 import subprocess
 import sys
@@ -8,7 +9,7 @@ from pathlib import Path
 
 import nbformat
 
-from slamcourse.course import build, site, start
+from slamcourse.course import build, lab, site, start
 
 NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 
@@ -42,6 +43,36 @@ def test_start_copies_notebooks_and_data_then_never_overwrites(tmp_path):
     assert [p.name for p in second.copied] == ["02_new.ipynb"]
     assert len(second.skipped) == 3
     assert "answer = 41" in mine.read_text()
+
+
+def test_start_with_solutions_adds_the_solved_notebooks_beside_the_data(tmp_path):
+    course = _fake_course(tmp_path / "course")
+    work = tmp_path / "work"
+    start.start(work, root=course)
+    report = start.start(work, root=course, solutions=True)
+    assert sorted(p.relative_to(work).as_posix() for p in report.copied) == [
+        "solutions/00_start_here.ipynb", "solutions/01_first.ipynb"]
+    assert "answer = 42" in (work / "solutions" / "01_first.ipynb").read_text()
+    assert (work / "solutions" / ".." / "data" / "points.txt").is_file()  # data_path's ../data
+
+
+def test_start_and_lab_in_a_folder_with_spaces_and_non_ascii(tmp_path):
+    work = tmp_path / "my work 工作 été"
+    report = start.start(work)
+    assert (work / "00_start_here.ipynb") in report.copied
+    command = lab.lab_command(work)
+    assert f"--ServerApp.root_dir={work.resolve()}" in command  # one argument, no shell
+    assert command[-1] == lab.FIRST_NOTEBOOK and (work / command[-1]).is_file()
+
+
+def test_start_command_in_a_non_ascii_folder_on_a_console_that_cannot_print_it(tmp_path):
+    work = tmp_path / "工作 été"
+    env = dict(os.environ, PYTHONIOENCODING="cp1252")   # what a Windows pipe may be
+    done = subprocess.run([sys.executable, "-m", "slamcourse", "start", str(work)], env=env,
+                          capture_output=True)
+    assert done.returncode == 0, done.stderr.decode("cp1252", "replace")
+    assert (work / "00_start_here.ipynb").is_file()
+    assert b"\\u5de5\\u4f5c \xe9t\xe9" in done.stdout   # cp1252 has é, not 工作
 
 
 def test_start_command_says_what_it_skipped(tmp_path):
@@ -90,7 +121,13 @@ def test_site_has_every_page_and_every_internal_link_resolves(tmp_path):
             target = (page.parent / href.split("#")[0]).resolve()
             assert target.is_file(), f"{page.name}: broken link {href}"
         if page.name != "index.html":
-            assert "mathjax" in text.lower(), f"{page.name} does not load MathJax"
+            assert f'<script src="{site.MATHJAX_URL}"' in text, f"{page.name}: no local MathJax"
+        loaded = re.findall(r'<(?:script|link|img)[^>]*(?:src|href)="([^"]+)"', text)
+        assert [url for url in loaded if re.match(r"^(https?:)?//", url)] == [], page.name
+        assert "application/vnd.jupyter.widget-state+json" not in text, page.name
+        assert "Box(children=" not in text, f"{page.name}: a widget shown as its text repr"
+    assert (tmp_path / site.MATHJAX_URL.split("?")[0]).is_file()
+    assert (tmp_path / "mathjax" / "config" / "TeX-AMS-MML_HTMLorMML-full.js").is_file()
     index = (tmp_path / "index.html").read_text()
     assert index.index("00_start_here.html") < index.index("01_points_vectors_frames.html")
 
