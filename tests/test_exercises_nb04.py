@@ -33,55 +33,81 @@ def assert_diagnosis(exercise_id, answer, *fragments):
         assert fragment in line, line
 
 
-def rx(a):
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+# --- 04.1 euler_from_matrix ---------------------------------------------------------------------
+
+LOCK_TOL = 1e-12
 
 
-def ry(a):
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+def extraction(R, pitch_from=None, at_lock=None, angle=np.arctan2):
+    """Z-Y-X angles of R as a student writes them; the arguments swap in one mistake each."""
+    pitch = (pitch_from or (lambda R: np.arctan2(-R[2, 0], np.hypot(R[0, 0], R[1, 0]))))(R)
+    if at_lock is not None and np.hypot(R[0, 0], R[1, 0]) < LOCK_TOL:
+        return at_lock(R, pitch)
+    return np.array([angle(R[1, 0], R[0, 0]), pitch, angle(R[2, 1], R[2, 2])])
 
 
-def rz(a):
-    c, s = np.cos(a), np.sin(a)
-    return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+def lock_rule(R, pitch):
+    return np.array([np.arctan2(-R[0, 1], R[1, 1]), pitch, 0.0])
 
 
-# --- 04.1 euler_zyx_to_matrix -----------------------------------------------------------------
+def right_extraction(R):
+    return extraction(R, at_lock=lock_rule)
 
 
-def test_euler_written_by_hand_is_correct():
-    assert_correct("04.1", lambda yaw, pitch, roll: rz(yaw) @ ry(pitch) @ rx(roll))
+def test_extraction_right():
+    assert_correct("04.1", right_extraction)
 
 
-def test_euler_reversed_order():
-    assert_diagnosis("04.1", lambda yaw, pitch, roll: rx(roll) @ ry(pitch) @ rz(yaw),
-                     "reversed order", "multiplies on the right")
+def test_extraction_degrees():
+    assert_diagnosis("04.1", lambda R: np.degrees(right_extraction(R)), "you returned degrees")
 
 
-def test_euler_degrees():
-    def euler(yaw, pitch, roll):
-        yaw, pitch, roll = np.radians([yaw, pitch, roll])
-        return rz(yaw) @ ry(pitch) @ rx(roll)
-
-    assert_diagnosis("04.1", euler, "treats the angles as degrees")
+def test_extraction_yaw_and_roll_swapped():
+    assert_diagnosis("04.1", lambda R: right_extraction(R)[::-1], "yaw and roll are swapped")
 
 
-def test_euler_transposed():
-    assert_diagnosis("04.1", lambda yaw, pitch, roll: (rz(yaw) @ ry(pitch) @ rx(roll)).T,
-                     "you returned R^T")
+def test_extraction_pitch_from_arcsin():
+    line = run_check("04.1", lambda R: extraction(R, lambda R: np.arcsin(-R[2, 0]), lock_rule))
+    assert line.mistake == "pitch-arcsin", line
+    assert "1e-8 rad before the lock" in line and "keeps none of the digits" in line, line
 
 
-def test_euler_yaw_and_roll_swapped():
-    assert_diagnosis("04.1", lambda yaw, pitch, roll: rz(roll) @ ry(pitch) @ rx(yaw),
-                     "yaw and roll are swapped")
+def test_extraction_lock_not_handled():
+    line = run_check("04.1", lambda R: extraction(R))
+    assert line.mistake == "lock-not-handled", line
+    assert "pitch = +90°" in line and "atan2(0, 0)" in line, line
 
 
-def test_euler_other_wrong_answer_and_error():
-    assert_diagnosis("04.1", lambda yaw, pitch, roll: rz(yaw) @ rx(pitch) @ ry(roll),
+def test_extraction_lock_formula_of_one_lock_only():
+    def plus_lock_only(R, pitch):   # R13, R23 = cos, sin(yaw - roll) holds at +90° only
+        return np.array([np.arctan2(R[1, 2], R[0, 2]), pitch, 0.0])
+
+    line = run_check("04.1", lambda R: extraction(R, at_lock=plus_lock_only))
+    assert line.mistake == "lock-formula-one-sign", line
+    assert "pitch = -90°" in line and "off by 180°" in line, line
+
+
+def test_extraction_lock_yaw_sign():
+    line = run_check("04.1", lambda R: extraction(
+        R, at_lock=lambda R, pitch: np.array([np.arctan2(R[0, 1], R[1, 1]), pitch, 0.0])))
+    assert line.mistake == "lock-yaw-sign", line
+
+
+def test_extraction_lock_roll_not_zero():
+    def split_evenly(R, pitch):     # yaw - roll = c at +90°: yaw = c/2, roll = -c/2 rebuilds R
+        c = np.arctan2(-R[0, 1], R[1, 1])
+        return np.array([c / 2, pitch, -np.sign(pitch) * c / 2])
+
+    line = run_check("04.1", lambda R: extraction(R, at_lock=split_evenly))
+    assert line.mistake == "lock-roll-not-zero", line
+    assert "your angles rebuild R" in line, line
+
+
+def test_extraction_other_wrong_answers():
+    assert_diagnosis("04.1", lambda R: right_extraction(R) + [0.0, 0.0, 0.1],
                      "wrong for (yaw, pitch, roll) = (0.3, -0.2, 1.1)")
-    assert_diagnosis("04.1", lambda yaw, pitch, roll: rz(yaw)[:2], "shape (3, 3)")
+    assert_diagnosis("04.1", lambda R: right_extraction(R)[:2], "shape (3,)")
+    assert_diagnosis("04.1", lambda R: R[3], "your code raised IndexError")
 
 
 # --- 04.2 second triples ----------------------------------------------------------------------
@@ -166,7 +192,9 @@ def test_combinations_swapped():
 
 def test_combinations_other_mistakes():
     assert_diagnosis("04.4", (a + b + c, a - c), "still contains b")
-    assert_diagnosis("04.4", (a + c, a + c), "at b = -pi/2", "not a function of a + c alone")
+    assert_diagnosis("04.4", (a + c, a + c), "at b = -pi/2", "a + c is not it")
+    assert_diagnosis("04.4", (a + c + 2 * sp.pi, a - c), "at b = +pi/2",
+                     "plus the constant 2*pi")
     assert_diagnosis("04.4", (sp.Symbol("x"), a - c), "expected an expression in a and c")
     assert_diagnosis("04.4", (sym.rotx(a), a - c), "expected one expression")
     assert_diagnosis("04.4", a + c, "expected the pair (up, down)")

@@ -1,7 +1,9 @@
 r"""Checks of notebook 04, Euler angles and gimbal lock.
 
-- 04.1 (implement) ``euler_zyx_to_matrix(yaw, pitch, roll)``; catches the reversed order
-  ``Rx Ry Rz``, degrees, ``R^T`` and yaw and roll swapped.
+- 04.1 (implement) ``euler_from_matrix(R)``, the Z-Y-X angles with the lock handled; catches
+  degrees, yaw and roll swapped, the pitch from arcsin (1e-8 rad before the lock), the lock not
+  handled (atan2(0, 0)), a lock formula that holds at one lock only or with the wrong sign, and
+  roll not set to 0 at the lock.
 - 04.2 (compute) a second triple with the same matrix at pitch = +90° and at -90°; catches the
   given triple itself, the shift rule of the other lock, and degrees.
 - 04.3 (predict) what the extracted roll does at pitch = 89.9999° under a 1e-6 rad disturbance.
@@ -17,13 +19,11 @@ import sympy as sp
 import slamcourse as sc
 
 from ._framework import (
-    Mistake,
     NotAttempted,
     NotYetRight,
     as_result_array,
     call,
     close,
-    diagnose,
     exercise,
     fmt,
     is_placeholder,
@@ -38,49 +38,100 @@ def _not_attempted_if_placeholder(answer) -> None:
         raise NotAttempted
 
 
+def _wrapped(angles):
+    """Angles mapped to (-pi, pi], to compare triples modulo full turns."""
+    return np.angle(np.exp(1j * np.asarray(angles, dtype=float)))
+
+
 # --- 04.1 -------------------------------------------------------------------------------------
 
-#: (yaw, pitch, roll) cases of 04.1: generic, the lock, negative angles and pi.
-EULER_CASES = (
-    (0.3, -0.2, 1.1),
-    (0.4, np.pi / 2, 0.7),
-    (-2.0, 1.0, -0.5),
-    (0.0, 0.0, 0.0),
-    (np.pi, -np.pi / 3, -2.5),
+
+def _locked_matrix(combination, sign):
+    """``Rz(combination) Ry(±pi/2)`` with the exact zeros of the lock (no 6e-17 from cos(pi/2))."""
+    c, s = np.cos(combination), np.sin(combination)
+    return np.array([[0.0, -s, sign * c], [0.0, c, sign * s], [-sign, 0.0, 0.0]])
+
+
+#: (where, R, the expected (yaw, pitch, roll)) of 04.1: generic rotations, the two locks with
+#: yaw - roll = -0.3 and yaw + roll = 1.1, and 1e-8 rad before the lock.
+EXTRACTION_CASES = (
+    ("for (yaw, pitch, roll) = (0.3, -0.2, 1.1)", sc.euler_zyx_to_matrix(0.3, -0.2, 1.1),
+     (0.3, -0.2, 1.1)),
+    ("for (yaw, pitch, roll) = (-2, 1, -0.5)", sc.euler_zyx_to_matrix(-2.0, 1.0, -0.5),
+     (-2.0, 1.0, -0.5)),
+    ("for (yaw, pitch, roll) = (3, -1.047, -2.5)", sc.euler_zyx_to_matrix(3.0, -np.pi / 3, -2.5),
+     (3.0, -np.pi / 3, -2.5)),
+    ("at the lock pitch = +90° with yaw - roll = -0.3", _locked_matrix(-0.3, +1),
+     (-0.3, np.pi / 2, 0.0)),
+    ("at the lock pitch = -90° with yaw + roll = 1.1", _locked_matrix(1.1, -1),
+     (1.1, -np.pi / 2, 0.0)),
+    ("1e-8 rad before the lock, (yaw, pitch, roll) = (0.3, pi/2 - 1e-8, -0.2)",
+     sc.euler_zyx_to_matrix(0.3, np.pi / 2 - 1e-8, -0.2), (0.3, np.pi / 2 - 1e-8, -0.2)),
 )
 
+#: Angles must agree to this (radians, modulo 2 pi): the atan2 forms give about 1e-16.
+ANGLE_TOL = 1e-10
 
-def _euler_mistakes(yaw, pitch, roll):
-    Rz, Ry, Rx = sc.rotz(yaw), sc.roty(pitch), sc.rotx(roll)
-    return [
-        Mistake(Rx @ Ry @ Rz,
-                "you multiplied in the reversed order, Rx(roll) Ry(pitch) Rz(yaw)",
-                "intrinsic Z-Y-X: each new rotation is about a moved axis, so it multiplies on "
-                "the right: R = Rz(yaw) Ry(pitch) Rx(roll)"),
-        Mistake(sc.euler_zyx_to_matrix(*np.deg2rad([yaw, pitch, roll])),
-                "your function treats the angles as degrees",
-                "angles are radians in slamcourse; do not convert them"),
-        Mistake((Rz @ Ry @ Rx).T,
-                "you returned R^T, the inverse rotation",
-                "check the signs of sin in your elementary rotations: Rz = [[c, -s, 0], [s, c, 0], "
-                "[0, 0, 1]]"),
-        Mistake(sc.rotz(roll) @ Ry @ sc.rotx(yaw),
-                "yaw and roll are swapped: yaw turns about z, roll about x",
-                "R = Rz(yaw) Ry(pitch) Rx(roll)"),
-    ]
+
+def _same_angles(a, b) -> bool:
+    """True if the triples ``a`` and ``b`` agree within :data:`ANGLE_TOL` modulo full turns."""
+    return close(_wrapped(np.asarray(a, dtype=float) - np.asarray(b, dtype=float)),
+                 np.zeros(3), ANGLE_TOL)
+
+
+def _diagnose_extraction(got, expected, R, where) -> None:
+    """Raise the diagnosis of the catalogued mistake that ``got`` shows for ``R``, if any."""
+    yaw, pitch, roll = expected
+    locked = abs(abs(pitch) - np.pi / 2) < 1e-12
+    lock = "+90°" if pitch > 0 else "-90°"
+    if _same_angles(got, np.degrees(expected)) and not _same_angles(expected, np.zeros(3)):
+        raise NotYetRight(f"{where} you returned degrees", "return radians (no np.degrees)",
+                       "degrees")
+    if not locked and _same_angles(got, (roll, pitch, yaw)):
+        raise NotYetRight(f"{where} yaw and roll are swapped: yaw = atan2(R21, R11) comes from "
+                       "the first column, roll = atan2(R32, R33) from the last row",
+                       "numpy indices: yaw from R[1, 0], R[0, 0]; roll from R[2, 1], R[2, 2]",
+                       "yaw-roll-swapped")
+    if (abs(got[1] - pitch) > ANGLE_TOL and abs(got[1] - np.arcsin(-R[2, 0])) < 1e-13):
+        raise NotYetRight(f"{where} your pitch is off by {abs(got[1] - pitch):.0e} rad: "
+                       "arcsin(-R31) keeps none of the digits of the distance to the lock",
+                       "pitch = atan2(-R31, hypot(R11, R21)) (R[2, 0], R[0, 0], R[1, 0])",
+                       "pitch-arcsin")
+    if not locked:
+        return
+    if _same_angles(got, (0.0, pitch, 0.0)):
+        raise NotYetRight(f"{where} you returned yaw = roll = 0: the generic formulas read "
+                       "atan2(0, 0) there, and the rotation about z is lost",
+                       "detect the lock (hypot(R11, R21) tiny), set roll = 0 and read yaw from "
+                       "R12 and R22: yaw = atan2(-R12, R22)", "lock-not-handled")
+    if _same_angles(got, (yaw + np.pi, pitch, 0.0)):
+        raise NotYetRight(f"{where} your yaw is off by 180°: your lock formula holds at one "
+                       "lock only", "R12 = -sin(yaw ∓ roll) and R22 = cos(yaw ∓ roll) at both "
+                       "locks: yaw = atan2(-R12, R22)", "lock-formula-one-sign")
+    if _same_angles(got, (-yaw, pitch, 0.0)):
+        raise NotYetRight(f"{where} your yaw has the wrong sign", "R12 = -sin(yaw ∓ roll): "
+                       "yaw = atan2(-R12, R22)", "lock-yaw-sign")
+    if abs(got[2]) > ANGLE_TOL and close(sc.euler_zyx_to_matrix(*got), R, 1e-9):
+        raise NotYetRight(f"{where} your angles rebuild R, but the convention at the lock is "
+                       f"roll = 0 (you gave roll = {got[2]:.4g})",
+                       f"at pitch = {lock} put all of yaw ∓ roll into yaw and set roll = 0",
+                       "lock-roll-not-zero")
 
 
 @exercise("04.1", kind="implement",
-          todo="write the body of euler_zyx_to_matrix(yaw, pitch, roll) and run the check again",
-          verified="euler_zyx_to_matrix equals Rz(yaw) Ry(pitch) Rx(roll), also at pitch = 90°",
-          hint="R = Rz(yaw) @ Ry(pitch) @ Rx(roll), angles in radians")
-def _check_euler(answer):
-    fn = student_function(answer, "euler_zyx_to_matrix")
-    for yaw, pitch, roll in EULER_CASES:
-        where = f"for (yaw, pitch, roll) = ({yaw:.4g}, {pitch:.4g}, {roll:.4g})"
-        got = as_result_array(call(fn, yaw, pitch, roll), (3, 3), f"the matrix {where}")
-        diagnose(got, sc.euler_zyx_to_matrix(yaw, pitch, roll),
-                 _euler_mistakes(yaw, pitch, roll), where)
+          todo="write the body of euler_from_matrix(R) and run the check again",
+          verified="euler_from_matrix reads (yaw, pitch, roll) with atan2, also 1e-8 rad before "
+                   "the lock, and at pitch = ±90° sets roll = 0 and keeps yaw ∓ roll in yaw",
+          hint="pitch = atan2(-R31, hypot(R11, R21)), yaw = atan2(R21, R11), "
+               "roll = atan2(R32, R33); at the lock roll = 0, yaw = atan2(-R12, R22)")
+def _check_euler_extraction(answer):
+    fn = student_function(answer, "euler_from_matrix")
+    for where, R, expected in EXTRACTION_CASES:
+        got = as_result_array(call(fn, R), (3,), f"(yaw, pitch, roll) {where}")
+        if _same_angles(got, expected):
+            continue
+        _diagnose_extraction(got, expected, R, where + ":")
+        raise NotYetRight(f"wrong {where}: expected {fmt(np.asarray(expected))}, got {fmt(got)}")
 
 
 # --- 04.2 -------------------------------------------------------------------------------------
@@ -88,11 +139,6 @@ def _check_euler(answer):
 #: The given triples of 04.2 (radians): (40°, +90°, 25°) and (40°, -90°, 25°).
 GIVEN_UP = np.deg2rad([40.0, 90.0, 25.0])
 GIVEN_DOWN = np.deg2rad([40.0, -90.0, 25.0])
-
-
-def _wrapped(angles):
-    """Angles mapped to (-pi, pi], to compare triples modulo full turns."""
-    return np.angle(np.exp(1j * np.asarray(angles, dtype=float)))
 
 
 def _check_twin(answer, given, sign):
@@ -220,7 +266,14 @@ def _check_locked_combinations(answer):
                           "but for X-Y-Z the signs come out the other way round",
                           "simplify Rx(a) Ry(pi/2) Rz(c) itself rather than recalling Z-Y-X")
     for expr, right, lock in ((up, right_up, "+pi/2"), (down, right_down, "-pi/2")):
-        if not _same_up_to_sign(expr, right):
-            raise NotYetRight(f"at b = {lock} the matrix is not a function of {expr} alone",
-                              "look at the entries of the simplified matrix: which angle "
-                              "appears inside sin and cos?")
+        if _same_up_to_sign(expr, right):
+            continue
+        offset = sp.simplify(expr - right)
+        if not offset.free_symbols:
+            raise NotYetRight(f"at b = {lock} your {expr} is the surviving combination plus the "
+                              f"constant {offset}: give the combination of a and c itself",
+                              "drop the constant: the matrix entries are sin and cos of a ± c")
+        raise NotYetRight(f"at b = {lock} the matrix depends on one combination of a and c, and "
+                          f"{expr} is not it",
+                          "look at the entries of the simplified matrix: which angle "
+                          "appears inside sin and cos?")
