@@ -441,3 +441,134 @@ def plot_gimbal(ax, yaw, pitch, roll, radii=(1.0, 0.82, 0.64), body_length=0.45)
     ax.set_zlim3d(-limit, limit)
     ax.set_box_aspect((1.0, 1.0, 1.0))
     return artists
+
+
+def step_angles(R):
+    r"""Angle turned between consecutive orientations, radians: :math:`\|\log(R_k^T R_{k+1})\|`.
+
+    Parameters
+    ----------
+    R : array_like, shape (n, 3, 3)
+        Rotation matrices along a path.
+
+    Returns
+    -------
+    ndarray, shape (n - 1,)
+        The rotation angle of each step, in [0, pi].
+    """
+    from .rotvec import matrix_to_rotvec
+
+    R = as_array(R, "R", (3, 3))
+    if R.ndim != 3 or len(R) < 2:
+        raise ValueError(f"R: expected a path of at least 2 rotations, shape (n, 3, 3), got "
+                         f"shape {R.shape}")
+    return np.linalg.norm(matrix_to_rotvec(np.swapaxes(R[:-1], -1, -2) @ R[1:]), axis=-1)
+
+
+def plot_orientation_paths(paths, t, colors, title=None, view_index=None):
+    """Compare interpolated orientation paths: the body x axis tip on the sphere, and the speed.
+
+    Left, in 3D: the tip of each orientation's body x axis (the first column of ``R``) on the
+    unit sphere, with the start and the end marked (from the first path). Right: the angle turned
+    per step of ``t``, in degrees, against ``t``: a constant speed is a horizontal line.
+
+    Parameters
+    ----------
+    paths : dict of str to array_like, shape (n, 3, 3)
+        The rotation matrices of each path at the parameters ``t``, by legend label.
+    t : array_like, shape (n,)
+        The interpolation parameter, increasing.
+    colors : dict of str to colour
+        The colour of each path, by the same labels.
+    title : str, optional
+        The figure's title.
+    view_index : int, optional
+        The sample of the first path the 3D view looks down on (default: the middle one).
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+    speeds : dict of str to ndarray, shape (n - 1,)
+        The angle of each step in degrees, by label (to print totals and ranges).
+    """
+    import matplotlib.pyplot as plt
+
+    t = as_array(t, "t", ())
+    paths = {name: as_array(R, f"paths[{name!r}]", (3, 3)) for name, R in paths.items()}
+    speeds = {name: np.degrees(step_angles(R)) for name, R in paths.items()}
+    first = next(iter(paths.values()))
+    fig = plt.figure(figsize=(11, 4.8))
+    if title:
+        fig.suptitle(title)
+    ax = new_3d_axes(fig, 121)
+    plot_unit_sphere(ax)
+    for name, R in paths.items():
+        plot_path(ax, R[:, :, 0], color=colors[name], linewidth=2.5, label=name)
+    plot_point(ax, first[0, :, 0], label="start", color="black")
+    plot_point(ax, first[-1, :, 0], label="end", color="black")
+    set_axes_equal(ax)
+    middle = first[len(first) // 2 if view_index is None else view_index, :, 0]
+    ax.view_init(elev=np.degrees(np.arcsin(np.clip(middle[2], -1.0, 1.0))) / 2,
+                 azim=np.degrees(np.arctan2(middle[1], middle[0])))
+    for set_ticks in (ax.set_xticks, ax.set_yticks, ax.set_zticks):
+        set_ticks([-1, 0, 1])
+    ax2 = fig.add_subplot(122)
+    for name, speed in speeds.items():
+        ax2.plot(t[1:], speed, color=colors[name], label=name, linewidth=2)
+    ax2.set_xlabel("t")
+    ax2.set_ylabel(f"angle turned per step of t = {t[1] - t[0]:.2g} [degrees]")
+    ax2.set_title("angular speed")
+    ax2.set_ylim(bottom=0)
+    ax2.legend(fontsize=8)
+    fig.tight_layout()
+    return fig, speeds
+
+
+def plot_signal_panels(x, panels, xlabel, ylabels, marks=(), ncols=2):
+    """A grid of line plots sharing one x axis, e.g. the components of a rotation along a turn.
+
+    Parameters
+    ----------
+    x : array_like, shape (n,)
+        The common abscissa.
+    panels : sequence of (str, sequence of line)
+        One ``(title, lines)`` per panel, row by row; a line is ``(values, label, color)`` or
+        ``(values, label, color, kwargs)``, with ``kwargs`` passed to ``Axes.plot`` (e.g.
+        ``{"linestyle": "--"}``).
+    xlabel : str
+        The label of the x axis, written under the bottom row.
+    ylabels : sequence of str
+        The y label of each row, written on its first panel.
+    marks : sequence of float, optional
+        Abscissas marked by thin vertical lines in every panel (e.g. the singularities).
+    ncols : int, optional
+        Panels per row.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+    axes : ndarray of Axes, shape (rows, ncols)
+    """
+    import matplotlib.pyplot as plt
+
+    x = as_array(x, "x", ())
+    nrows = -(-len(panels) // ncols)
+    if len(ylabels) != nrows:
+        raise ValueError(f"ylabels: expected one label per row ({nrows}), got {len(ylabels)}")
+    fig, axes = plt.subplots(nrows, ncols, figsize=(5.5 * ncols, 3.5 * nrows), sharex=True,
+                             squeeze=False)
+    for ax, (title, lines) in zip(axes.flat[:len(panels)], panels, strict=True):
+        for values, label, color, *options in lines:
+            style = {"linewidth": 2, **(options[0] if options else {})}
+            ax.plot(x, values, label=label, color=color, **style)
+        for mark in marks:
+            ax.axvline(mark, color="0.85", linewidth=1, zorder=0)
+        ax.set_title(title)
+        ax.legend(fontsize=8, loc="lower left")
+        ax.grid(True, alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel(xlabel)
+    for row, label in zip(axes, ylabels, strict=True):
+        row[0].set_ylabel(label)
+    fig.tight_layout()
+    return fig, axes

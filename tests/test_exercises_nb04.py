@@ -198,3 +198,19 @@ def test_combinations_other_mistakes():
     assert_diagnosis("04.4", (sp.Symbol("x"), a - c), "expected an expression in a and c")
     assert_diagnosis("04.4", (sym.rotx(a), a - c), "expected one expression")
     assert_diagnosis("04.4", a + c, "expected the pair (up, down)")
+
+
+def test_extraction_library_shortcuts_are_refused():
+    from scipy.spatial.transform import Rotation
+
+    import slamcourse as sc
+
+    for shortcut in (lambda R: np.array(sc.matrix_to_euler_zyx(R)),
+                     lambda R: Rotation.from_matrix(R).as_euler("ZYX")):
+        line = run_check("04.1", shortcut)
+        assert line.mistake == "library shortcut", line
+
+
+def test_prediction_explains_only_once_answered():
+    assert run_check("04.3", ...).reveal is None
+    assert "41.0917°" in run_check("04.3", "a").reveal

@@ -4,10 +4,9 @@ tested for every notebook in ``tests/test_exercises.py``.)"""
 
 import numpy as np
 import pytest
-import sympy as sp
 
+import slamcourse as sc
 import slamcourse.exercises.nb05  # noqa: F401 (registers the checks)
-from slamcourse import symbolic as sym
 from slamcourse.exercises import run_check
 
 
@@ -81,41 +80,7 @@ def test_product_list_result_is_accepted_and_bad_shape_diagnosed():
     assert "should have shape (4,)" in wrong("05.1", lambda a, b: product_right(a, b)[1:])
 
 
-# --- 05.2 q p q^-1 -----------------------------------------------------------------------------
-
-Q = sym.quaternion("q")
-P = sp.Matrix([0, *sym.vector("p")])
-
-
-def test_pure_reference_is_correct_also_as_a_sympy_quaternion():
-    right = sym.quat_multiply(sym.quat_multiply(Q, P), sym.quat_inverse(Q))
-    assert run_check("05.2", right).startswith("Exercise 05.2: correct - ")
-    qh = sp.Quaternion(*Q)
-    ph = sp.Quaternion(*P)
-    as_quaternion = qh * ph * qh.inverse()
-    assert run_check("05.2", as_quaternion).startswith("Exercise 05.2: correct - ")
-
-
-@pytest.mark.parametrize(("answer", "diagnosis"), [
-    (sym.quat_multiply(sym.quat_multiply(sym.quat_inverse(Q), P), Q), "you computed q^-1 p q"),
-    (sym.quat_multiply(sym.quat_multiply(Q, P), sym.quat_conjugate(Q)),
-     "you used q* instead of q^-1"),
-    (sym.quat_multiply(sym.quat_multiply(Q, P), Q), "you multiplied by q twice"),
-    (sym.quat_multiply(sym.quat_multiply(Q, sp.Matrix([1, *P[1:]])), sym.quat_inverse(Q)),
-     "the real part of your p_rotated is not 0"),
-    (sp.Matrix([0, *P[1:]]), "p_rotated does not depend on q"),
-    (sp.zeros(4, 1), "p_rotated does not depend on q"),
-    (sym.quat_multiply(sym.quat_multiply(sym.quaternion("r"), P), sym.quat_inverse(Q)),
-     "p_rotated contains the symbols r0, r1, r2, r3"),
-    (sp.zeros(3, 1), "expected a 4x1 sympy Matrix [w, x, y, z], got shape (3, 1)"),
-    (sym.quat_multiply(sym.quat_multiply(Q, P), sym.quat_inverse(Q)) * 2,
-     "p_rotated is not q p q^-1: its vector part differs"),
-])
-def test_pure_mistakes(answer, diagnosis):
-    assert diagnosis in wrong("05.2", answer)
-
-
-# --- 05.3 q^+ and q^⊕ --------------------------------------------------------------------------
+# --- 05.2 q^+ and q^⊕ --------------------------------------------------------------------------
 
 
 def hat(v):
@@ -131,7 +96,7 @@ def matrices(q, plus_sign=1.0, oplus_sign=-1.0):
 
 
 def test_matrices_reference_is_correct():
-    assert run_check("05.3", matrices).startswith("Exercise 05.3: correct - ")
+    assert run_check("05.2", matrices).startswith("Exercise 05.2: correct - ")
 
 
 @pytest.mark.parametrize(("answer", "diagnosis"), [
@@ -142,10 +107,10 @@ def test_matrices_reference_is_correct():
     (lambda q: matrices(q)[0], "should return two matrices (q_plus, q_oplus)"),
 ])
 def test_matrices_mistakes(answer, diagnosis):
-    assert diagnosis in wrong("05.3", answer)
+    assert diagnosis in wrong("05.2", answer)
 
 
-# --- 05.4 rotate a point ------------------------------------------------------------------------
+# --- 05.3 rotate a point ------------------------------------------------------------------------
 
 
 def quat_mul(qa, qb):
@@ -166,7 +131,7 @@ def rotate(axis, angle, p, *, half=0.5, normalise=True, inverse_first=False, con
 
 
 def test_rotate_reference_is_correct():
-    assert run_check("05.4", rotate).startswith("Exercise 05.4: correct - ")
+    assert run_check("05.3", rotate).startswith("Exercise 05.3: correct - ")
 
 
 @pytest.mark.parametrize(("answer", "diagnosis"), [
@@ -179,37 +144,191 @@ def test_rotate_reference_is_correct():
     (lambda a, t, p: rotate(a, t, p, degrees=True), "you converted the angle from degrees"),
 ])
 def test_rotate_mistakes(answer, diagnosis):
-    assert diagnosis in wrong("05.4", answer)
+    assert diagnosis in wrong("05.3", answer)
 
 
 def test_rotate_failing_only_at_pi_names_the_case():
     def breaks_at_pi(axis, angle, p):
         return rotate(axis, angle, p) if abs(angle - np.pi) > 1e-9 else np.asarray(p, float)
 
-    assert "for the angle pi about [1, 1, 0]" in wrong("05.4", breaks_at_pi)
+    assert "for the angle pi about [1, 1, 0]" in wrong("05.3", breaks_at_pi)
 
 
-# --- 05.5 the storage-order trap ---------------------------------------------------------------
-
-AXIS = np.array([0.0, 0.3826834, 0.9238795])
-
-
-def test_storage_order_reference_and_opposite_axis_are_correct():
-    for axis in (AXIS, -AXIS):
-        assert run_check("05.5", (axis, 180.0)).startswith("Exercise 05.5: correct - ")
+def test_product_and_rotation_refuse_library_shortcuts():
+    assert run_check("05.1", lambda qa, qb: sc.quat_multiply(qa, qb)).mistake == "library shortcut"
+    assert run_check("05.3", lambda a, t, p: sc.quat_rotate(sc.axis_angle_to_quat(a, t), p)
+                     ).mistake == "library shortcut"
 
 
-@pytest.mark.parametrize(("answer", "diagnosis"), [
-    (([0.0, 0.0, 1.0], 45.0), "45 degrees about z is what the file means"),
-    ((AXIS, 90.0), "you forgot the factor 2"),
-    ((AXIS, np.pi), "give the angle in degrees"),
-    (([0.0, 0.0, 1.0], 180.0), "z is the axis the file means"),
-    ((AXIS,), "expected (wrong_axis, wrong_angle_deg)"),
+# --- 05.4 Shepperd's method --------------------------------------------------------------------
+
+
+def four_squares(R):
+    return np.array([1 + R[0, 0] + R[1, 1] + R[2, 2], 1 + R[0, 0] - R[1, 1] - R[2, 2],
+                     1 - R[0, 0] + R[1, 1] - R[2, 2], 1 - R[0, 0] - R[1, 1] + R[2, 2]])
+
+
+def shepperd(R, branch=None):
+    """Shepperd's method as a student writes it; ``branch`` forces one branch for all R."""
+    d = four_squares(R)
+    i = int(np.argmax(d)) if branch is None else branch
+    r = np.sqrt(d[i]) / 2
+    diff = [R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]
+    sums = {(1, 2): R[0, 1] + R[1, 0], (1, 3): R[0, 2] + R[2, 0], (2, 3): R[1, 2] + R[2, 1]}
+    q = np.empty(4)
+    q[i] = r
+    for j in range(4):
+        if j != i:
+            pair = tuple(sorted((i, j)))
+            q[j] = (diff[max(pair) - 1] if 0 in pair else sums[pair]) / (4 * r)
+    return q
+
+
+def test_shepperd_right():
+    assert run_check("05.4", shepperd).status == "correct"
+    assert run_check("05.4", lambda R: -shepperd(R)).status == "correct"   # -q: same rotation
+
+
+def test_shepperd_trace_branch_only():
+    line = run_check("05.4", lambda R: shepperd(R, branch=0))
+    assert line.mistake == "trace branch only", line
+    assert "pi - 1e-4" in line, line
+
+
+def test_shepperd_conjugate():
+    assert run_check("05.4", lambda R: shepperd(R.T)).mistake == "conjugate"
+
+
+def test_shepperd_scalar_last():
+    assert run_check("05.4", lambda R: np.roll(shepperd(R), -1)).mistake == "scalar last"
+
+
+def test_shepperd_division_by_a_zero_component():
+    with np.errstate(divide="ignore", invalid="ignore"):
+        line = run_check("05.4", lambda R: shepperd(R, branch=1))
+    assert line.mistake == "division by zero", line
+    assert "for the identity" in line, line   # q1 = 0 there
+
+
+def test_shepperd_library_shortcut():
+    assert run_check("05.4", sc.matrix_to_quat).mistake == "library shortcut"
+
+
+# --- 05.5 slerp -------------------------------------------------------------------------------
+
+
+def slerp(q0, q1, t, flip=True, parallel=True, weights=None):
+    d = np.dot(q0, q1)
+    if flip and d < 0:
+        q1, d = -q1, -d
+    if parallel and d > 1 - 1e-10:
+        q = (1 - t) * q0 + t * q1
+        return q / np.linalg.norm(q)
+    omega = np.arccos(np.clip(d, -1.0, 1.0))
+    a, b = weights(t, omega) if weights else (np.sin((1 - t) * omega), np.sin(t * omega))
+    return (a * q0 + b * q1) / np.sin(omega)
+
+
+def test_slerp_right():
+    assert run_check("05.5", slerp).status == "correct"
+
+
+def test_slerp_without_the_sign_flip():
+    line = run_check("05.5", lambda q0, q1, t: slerp(q0, q1, t, flip=False))
+    assert line.mistake == "no sign flip", line
+    assert "q0 . q1 < 0" in line, line
+
+
+def test_slerp_near_parallel():
+    with np.errstate(divide="ignore", invalid="ignore"):
+        line = run_check("05.5", lambda q0, q1, t: slerp(q0, q1, t, parallel=False))
+    assert line.mistake == "near-parallel", line
+    assert "1e-9 rad apart" in line, line
+
+
+def test_slerp_t_reversed():
+    line = run_check("05.5", lambda q0, q1, t: slerp(
+        q0, q1, t, weights=lambda t, om: (np.sin(t * om), np.sin((1 - t) * om))))
+    assert line.mistake == "t reversed", line
+
+
+def test_slerp_nlerp():
+    def nlerp(q0, q1, t):
+        q1 = -q1 if np.dot(q0, q1) < 0 else q1
+        q = (1 - t) * q0 + t * q1
+        return q / np.linalg.norm(q)
+
+    assert run_check("05.5", nlerp).mistake == "nlerp"
+
+
+def test_slerp_library_shortcut():
+    assert run_check("05.5", sc.quat_slerp).mistake == "library shortcut"
+
+
+# --- 05.6 which quaternions survive the storage-order trap ------------------------------------
+
+
+def test_storage_choices_harmless_are_b_and_d():
+    file_b, file_d = np.array([0.5, 0.5, 0.5, 0.5]), np.array([0.5, -0.5, 0.5, -0.5])
+    assert np.array_equal(np.roll(file_b, 1), file_b)
+    assert np.array_equal(np.roll(file_d, 1), -file_d)
+    for answer in ("bd", "d, b", {"b", "d"}, ["D", "B"]):
+        line = run_check("05.6", answer)
+        assert line.status == "correct", line
+        assert "(d) is harmless too" in line.reveal
+
+
+@pytest.mark.parametrize(("answer", "name", "fragment"), [
+    ("abd", "identity thought safe", "half a turn about z"),
+    ("bcd", "harmful thought safe", "45° of yaw"),
+    ("bde", "harmful thought safe", "the identity"),
+    ("b", "sign overlooked", "-q is the same rotation"),
 ])
-def test_storage_order_mistakes(answer, diagnosis):
-    assert diagnosis in wrong("05.5", answer)
+def test_storage_mistakes(answer, name, fragment):
+    line = run_check("05.6", answer)
+    assert line.mistake == name, line
+    assert fragment in line, line
 
 
-def test_storage_order_half_filled_is_not_attempted():
-    line = run_check("05.5", (AXIS, ...))
-    assert line.startswith("Exercise 05.5: not attempted yet - ")
+def test_storage_other_answers():
+    assert "not one of the choices" in wrong("05.6", "bdz")
+    assert "expected letters" in wrong("05.6", 3)
+    assert run_check("05.6", ...).reveal is None
+
+
+# --- 05.7 the small-angle update --------------------------------------------------------------
+
+
+def small_update(q, delta, half=0.5, left=False, normalise=True):
+    dq = np.concatenate([[1.0], half * delta])
+    out = quat_mul(dq, q) if left else quat_mul(q, dq)
+    return out / np.linalg.norm(out) if normalise else out
+
+
+def test_small_update_right():
+    assert run_check("05.7", small_update).status == "correct"
+
+
+@pytest.mark.parametrize(("kwargs", "name"), [
+    ({"half": 1.0}, "full delta"),
+    ({"left": True}, "left multiplied"),
+    ({"normalise": False}, "not normalised"),
+])
+def test_small_update_mistakes(kwargs, name):
+    line = run_check("05.7", lambda q, d: small_update(q, d, **kwargs))
+    assert line.mistake == name, line
+
+
+def test_small_update_exact_exponential():
+    def exact(q, delta):
+        angle = np.linalg.norm(delta)
+        axis = delta / angle
+        return quat_mul(q, np.concatenate([[np.cos(angle / 2)], np.sin(angle / 2) * axis]))
+
+    line = run_check("05.7", exact)
+    assert line.mistake == "exact exponential", line
+
+
+def test_small_update_library_shortcut():
+    line = run_check("05.7", lambda q, d: sc.quat_multiply(q, sc.rotvec_to_quat(d)))
+    assert line.mistake == "library shortcut", line

@@ -270,3 +270,48 @@ def test_figures_are_deterministic():
         plot.plot_pose_2d(ax2, 0.0, 0.0, 1.0, label="r")
 
     assert render(draw) == render(draw)
+
+
+def z_turn(angles):
+    """Rotations about z by ``angles`` (scipy, independent of slamcourse's conversions)."""
+    return Rotation.from_rotvec(np.outer(angles, [0.0, 0.0, 1.0])).as_matrix()
+
+
+def test_step_angles_are_the_angles_between_neighbours():
+    angles = np.array([0.0, 0.1, 0.4, 0.4, -0.5])
+    assert np.allclose(plot.step_angles(z_turn(angles)), np.abs(np.diff(angles)), atol=1e-14)
+    with pytest.raises(ValueError, match="at least 2 rotations"):
+        plot.step_angles(np.eye(3)[None])
+
+
+def test_plot_orientation_paths_draws_tips_and_speeds():
+    t = np.linspace(0.0, 1.0, 11)
+    paths = {"even": z_turn(t), "uneven": z_turn(t**2)}
+    fig, speeds = plot.plot_orientation_paths(paths, t, {"even": "tab:blue", "uneven": "red"},
+                                              title="T")
+    ax3d, ax2 = fig.axes
+    tips = [line for line in ax3d.get_lines() if line.get_label() == "even"]
+    assert np.allclose(line_points(tips[0]), paths["even"][:, :, 0])
+    assert np.allclose(speeds["even"], np.degrees(0.1)) and np.allclose(
+        speeds["uneven"], np.degrees(np.diff(t**2)))
+    curves = {line.get_label(): line for line in ax2.get_lines()}
+    assert np.allclose(curves["uneven"].get_ydata(), speeds["uneven"])
+    assert ax2.get_xlabel() == "t" and "degrees" in ax2.get_ylabel()
+    assert fig._suptitle.get_text() == "T"
+    plt.close(fig)
+
+
+def test_plot_signal_panels_lays_out_panels_and_styles():
+    x = np.linspace(0.0, 1.0, 5)
+    panels = [("a", [(x, "up", "red")]), ("b", [(-x, "down", "blue", {"linestyle": "--"})]),
+              ("c", [(x**2, "square", "green")])]
+    fig, axes = plot.plot_signal_panels(x, panels, "x [m]", ["top", "bottom"], marks=(0.5,))
+    assert axes.shape == (2, 2)
+    assert [ax.get_title() for ax in axes.flat[:3]] == ["a", "b", "c"]
+    down = [line for line in axes[0, 1].get_lines() if line.get_label() == "down"][0]
+    assert down.get_linestyle() == "--" and np.allclose(down.get_ydata(), -x)
+    assert 0.5 in [line.get_xdata()[0] for line in axes[1, 0].get_lines()]
+    assert axes[1, 0].get_xlabel() == "x [m]" and axes[1, 0].get_ylabel() == "bottom"
+    plt.close(fig)
+    with pytest.raises(ValueError, match="one label per row"):
+        plot.plot_signal_panels(x, panels, "x", ["only one"])

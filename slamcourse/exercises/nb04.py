@@ -123,7 +123,9 @@ def _diagnose_extraction(got, expected, R, where) -> None:
           verified="euler_from_matrix reads (yaw, pitch, roll) with atan2, also 1e-8 rad before "
                    "the lock, and at pitch = ±90° sets roll = 0 and keeps yaw ∓ roll in yaw",
           hint="pitch = atan2(-R31, hypot(R11, R21)), yaw = atan2(R21, R11), "
-               "roll = atan2(R32, R33); at the lock roll = 0, yaw = atan2(-R12, R22)")
+               "roll = atan2(R32, R33); at the lock roll = 0, yaw = atan2(-R12, R22)",
+          forbidden=("slamcourse.matrix_to_euler_zyx", "slamcourse.matrix_to_quat",
+                     "scipy.spatial.transform.Rotation"))
 def _check_euler_extraction(answer):
     fn = student_function(answer, "euler_from_matrix")
     for where, R, expected in EXTRACTION_CASES:
@@ -202,7 +204,15 @@ _ROLL_DIAGNOSES = {
           todo="set prediction to the letter of your choice and run the check again",
           verified="(b): near the lock a 1e-6 rad disturbance moves yaw and roll together by tens "
                    "of degrees, while yaw - roll stays put",
-          hint="what does the smallest singular value of the Jacobian say near the lock?")
+          hint="what does the smallest singular value of the Jacobian say near the lock?",
+          reveal="What happens: R_true gives (yaw, pitch, roll) = (30.0000°, 89.99990°, 20.0000°), "
+                 "R_meas gives (51.0917°, 89.99986°, 41.0917°): roll jumps by 21°, yaw with it, "
+                 "and yaw - roll stays 10.0000°, while the two matrices differ by 1e-6. Near the "
+                 "lock the smallest singular value of the Jacobian of (yaw, pitch, roll) -> R is "
+                 "about cos(pitch) = 1.7e-6, in the direction yaw + roll; the extraction, its "
+                 "inverse, stretches a change of R in that direction by up to 1 / cos(pitch), "
+                 "6e5. Nothing is NaN: atan2 of two small numbers is a finite, very sensitive "
+                 "angle.")
 def _check_roll_prediction(answer):
     _not_attempted_if_placeholder(answer)
     if not isinstance(answer, str):

@@ -86,6 +86,7 @@ _PRODUCT_CASES = (
     verified="quat_product is the Hamilton product: ij = k, jk = i, ki = j, i^2 = -1, the "
              "identity, general and unit quaternions",
     hint="[s_a s_b - v_a.v_b, s_a v_b + s_b v_a + v_a x v_b], with v_a x v_b = np.cross(va, vb)",
+    forbidden=("slamcourse.quat_multiply", "scipy.spatial.transform.Rotation"),
 )
 def _check_quat_product(answer):
     f = student_function(answer, "quat_product")
@@ -117,86 +118,7 @@ def _check_quat_product(answer):
         diagnose(got, sc.quat_multiply(qa, qb), mistakes, where)
 
 
-# --- 05.2: p' = q p q^-1 with sympy -----------------------------------------------------------
-
-
-def _as_sympy_column(answer):
-    """The student's quaternion expression as a 4x1 sympy Matrix (a Quaternion is accepted)."""
-    import sympy as sp
-
-    if is_placeholder(answer):
-        raise NotAttempted
-    if isinstance(answer, sp.Quaternion):
-        answer = [answer.a, answer.b, answer.c, answer.d]
-    try:
-        column = sp.Matrix(answer)
-    except (TypeError, ValueError, sp.SympifyError):
-        raise NotYetRight(f"expected a 4x1 sympy Matrix [w, x, y, z], got "
-                          f"{type(answer).__name__}", "build it with sym.quat_multiply") from None
-    if column.shape not in ((4, 1), (1, 4)):
-        raise NotYetRight(f"expected a 4x1 sympy Matrix [w, x, y, z], got shape {column.shape}",
-                          "p_rotated is a quaternion: 4 components")
-    return column.reshape(4, 1)
-
-
-def _same(a, b) -> bool:
-    """True if the rational expressions (matrices) ``a`` and ``b`` are identical."""
-    import sympy as sp
-
-    return all(sp.cancel(sp.together(x)) == 0 for x in (a - b))
-
-
-@exercise(
-    "05.2",
-    kind="derive",
-    todo="build p_rotated = q p q^-1 with sympy for q = sym.quaternion('q') and the pure "
-         "quaternion p = [0, p1, p2, p3]",
-    verified="p_rotated = q p q^-1 for a general (not unit) q, and its real part is identically 0: "
-             "a rotated point is again a pure quaternion (book exercise 3)",
-    hint="p_rotated = sym.quat_multiply(sym.quat_multiply(q, p), sym.quat_inverse(q))",
-)
-def _check_pure_rotation(answer):
-    import sympy as sp
-
-    from slamcourse import symbolic as sym
-
-    got = _as_sympy_column(answer)
-    q, v = sym.quaternion("q"), sym.vector("p")
-    p = sp.Matrix([0, *v])
-    known = set(q) | set(v)
-    if not got.free_symbols <= known:
-        extra = ", ".join(sorted(str(s) for s in got.free_symbols - known))
-        raise NotYetRight(f"p_rotated contains the symbols {extra}: use q = sym.quaternion('q') "
-                          "and p = [0, *sym.vector('p')]", "those are q0..q3 and p1..p3")
-    if not got.free_symbols & set(q):
-        raise NotYetRight("p_rotated does not depend on q: build the product q p q^-1 with "
-                          "symbols, not its known result", "use sym.quat_multiply twice")
-    expected = sym.quat_multiply(sym.quat_multiply(q, p), sym.quat_inverse(q))
-    if _same(got, expected):
-        return
-    wrong = [
-        (sym.quat_multiply(sym.quat_multiply(sym.quat_inverse(q), p), q),
-         "you computed q^-1 p q: that rotates the point the other way (by R^T)",
-         "q on the left, q^-1 on the right: p' = q p q^-1"),
-        (sym.quat_multiply(sym.quat_multiply(q, p), sym.quat_conjugate(q)),
-         "you used q* instead of q^-1: they are equal only for a unit quaternion; for this "
-         "general q the vector part comes out |q|^2 times too long",
-         "q^-1 = q* / |q|^2: sym.quat_inverse(q)"),
-        (sym.quat_multiply(sym.quat_multiply(q, p), q),
-         "you multiplied by q twice (q p q): the right factor is the inverse q^-1",
-         "sym.quat_inverse(q)"),
-    ]
-    for value, diagnosis, hint in wrong:
-        if _same(got, value):
-            raise NotYetRight(diagnosis, hint)
-    if sp.cancel(sp.together(got[0])) != 0:
-        raise NotYetRight(f"the real part of your p_rotated is not 0: {sp.sstr(got[0])[:80]}",
-                          "p must be pure: [0, p1, p2, p3]")
-    raise NotYetRight("p_rotated is not q p q^-1: its vector part differs",
-                      "p_rotated = q p q^-1 with the Hamilton product (sym.quat_multiply)")
-
-
-# --- 05.3: the matrices q^+ and q^⊕ -----------------------------------------------------------
+# --- 05.2: the matrices q^+ and q^⊕ -----------------------------------------------------------
 
 
 def _left_matrix(q):
@@ -228,7 +150,7 @@ _MATRIX_CASES = (
 
 
 @exercise(
-    "05.3",
+    "05.2",
     kind="implement",
     todo="write quat_matrices(q) returning the 4x4 matrices (q_plus, q_oplus)",
     verified="q_plus p = q p and q_oplus p = p q: q_a q_b = q_a^+ q_b = q_b^⊕ q_a",
@@ -261,7 +183,7 @@ def _check_quat_matrices(answer):
         diagnose(got, expected, mistakes, where)
 
 
-# --- 05.4: rotate a point via axis-angle -> quaternion ----------------------------------------
+# --- 05.3: rotate a point via axis-angle -> quaternion ----------------------------------------
 
 
 def _rotated(axis, angle, p):
@@ -290,13 +212,16 @@ _ROTATE_CASES = (
 
 
 @exercise(
-    "05.4",
+    "05.3",
     kind="implement",
     todo="write rotate_point(axis, angle, p): build q from the axis and angle, return the "
          "vector part of q [0, p] q^-1",
     verified="rotate_point turns p by the angle about the axis (unit or not), also at 0 and pi "
              "and for negative angles",
     hint="n = axis / |axis|, q = [cos(θ/2), n sin(θ/2)], p' = vector part of q [0, p] q^-1",
+    forbidden=("slamcourse.quat_rotate", "slamcourse.axis_angle_to_quat",
+               "slamcourse.axis_angle_to_matrix", "slamcourse.rotvec_to_matrix",
+               "scipy.spatial.transform.Rotation"),
 )
 def _check_rotate_point(answer):
     f = student_function(answer, "rotate_point")
@@ -308,7 +233,8 @@ def _check_rotate_point(answer):
             Mistake(_rotated(axis, 2 * angle, p),
                     f"{where}: your point turned by twice the angle: q = [cos θ, n sin θ] "
                     "instead of the half angle",
-                    "q = [cos(θ/2), n sin(θ/2)]: p appears twice in q p q^-1, so each takes θ/2"),
+                    "q = [cos(θ/2), n sin(θ/2)]: q appears twice in q p q^-1, and the turn of the "
+                    "pair is θ"),
             Mistake(_rotated(axis, -angle, p),
                     f"{where}: your point turned the other way: you computed q^-1 p q",
                     "p' = q p q^-1"),
@@ -325,45 +251,279 @@ def _check_rotate_point(answer):
         diagnose(got, _rotated(axis, angle, p), mistakes, where)
 
 
-# --- 05.5: the storage-order trap ---------------------------------------------------------------
+# --- 05.4: Shepperd's matrix -> quaternion ------------------------------------------------------
 
-#: A TUM trajectory line's quaternion, ``qx qy qz qw``: 45 degrees of yaw.
-TUM_QUATERNION_XYZW = np.array([0.0, 0.0, 0.3826834, 0.9238795])
+
+def _textbook_quat(R):
+    """The textbook inverse: q0 = sqrt(tr R + 1) / 2, the vector part over 4 q0 (every branch)."""
+    R = np.asarray(R, dtype=float)
+    q0 = np.sqrt(max(np.trace(R) + 1.0, 0.0)) / 2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.array([q0, R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) \
+            / np.array([1.0, 4 * q0, 4 * q0, 4 * q0])
+
+
+#: (where, R) of 05.4: one case per branch (the largest 4 q_i^2 is i = 0, 1, 2, 3), then the
+#: identity and theta = pi exactly. The textbook formula is 4e-8 off in the second case.
+_SHEPPERD_CASES = tuple((where, sc.axis_angle_to_matrix(axis, angle)) for where, axis, angle in (
+    ("for 0.3 rad about [1, 2, 2] (largest: q0)", [1.0, 2.0, 2.0], 0.3),
+    ("for pi - 1e-4 about [0.9, 0.3, -0.3] (largest: q1)", [0.9, 0.3, -0.3], np.pi - 1e-4),
+    ("for pi - 1e-6 about [0.2, -0.95, 0.1] (largest: q2)", [0.2, -0.95, 0.1], np.pi - 1e-6),
+    ("for 3 rad about [-0.1, 0.3, 0.9] (largest: q3)", [-0.1, 0.3, 0.9], 3.0),
+    ("for the identity", [0.0, 0.0, 1.0], 0.0),
+    ("for pi about [1, -1, 2]", [1.0, -1.0, 2.0], np.pi),
+))
+
+
+def _diagnose_up_to_sign(got, expected, mistakes, where, tol):
+    """:func:`diagnose` for quaternions, which are right up to sign (q and -q: one rotation)."""
+    sign = 1.0 if np.dot(got, expected) >= 0 else -1.0
+    diagnose(sign * got, expected,
+             [Mistake(sign * m.value, m.diagnosis, m.hint, m.name) for m in mistakes], where, tol)
+
+
+def _shepperd_mistakes(R, q, where):
+    return [
+        Mistake(sc.quat_conjugate(q),
+                f"{where}: you returned the conjugate q*, the quaternion of R^T: the signs of "
+                "the off-diagonal differences are swapped",
+                "4 q0 q1 = R32 - R23, i.e. R[2, 1] - R[1, 2]", "conjugate"),
+        Mistake(np.roll(q, -1),
+                f"{where}: you returned [x, y, z, w]: slamcourse stores [w, x, y, z]",
+                "put q0 (the scalar) first", "scalar last"),
+    ]
+
+
+@exercise(
+    "05.4",
+    kind="implement",
+    todo="write quat_from_matrix(R) with Shepperd's method (the largest of the four 4 q_i^2 first)",
+    verified="quat_from_matrix takes each of the four branches where it is the largest and is "
+             "accurate to 1e-12 (up to the sign ±q) also at θ = pi - 1e-6 and θ = pi",
+    hint="d = [1 + R00 + R11 + R22, 1 + R00 - R11 - R22, 1 - R00 + R11 - R22, 1 - R00 - R11 + R22] "
+         "= 4 q_i^2; i = argmax(d); q_i = sqrt(d_i) / 2; the other three are off-diagonal sums or "
+         "differences over 4 q_i",
+    forbidden=("slamcourse.matrix_to_quat", "slamcourse.matrix_to_rotvec",
+               "slamcourse.matrix_to_axis_angle", "scipy.spatial.transform.Rotation"),
+)
+def _check_shepperd(answer):
+    f = student_function(answer, "quat_from_matrix")
+    for where, R in _SHEPPERD_CASES:
+        q = sc.matrix_to_quat(R)
+        got = call(f, R)
+        if np.all(np.isfinite(np.asarray(got, dtype=float))):
+            got = as_result_array(got, (4,), f"quat_from_matrix(R) {where}")
+            textbook = _textbook_quat(R)
+            if (not close(got, q, 1e-12) and not close(got, -q, 1e-12)
+                    and (close(got, textbook, 1e-6) or close(got, -textbook, 1e-6))):
+                raise NotYetRight(f"{where}: your quaternion is {fmt(np.abs(got - q).max())} "
+                                  "off: you used the trace branch, q0 = sqrt(tr R + 1) / 2, a "
+                                  "cancellation near θ = pi, and the vector part divides by "
+                                  "that small q0",
+                                  "compute all four 4 q_i^2 from the diagonal and start from "
+                                  "the largest", "trace branch only")
+            _diagnose_up_to_sign(got, q, _shepperd_mistakes(R, q, where), where, tol=1e-12)
+        else:
+            raise NotYetRight(f"{where}: your quaternion contains NaN or inf: "
+                              f"{fmt(np.asarray(got, dtype=float))}, a division by a q_i that "
+                              "is 0 here",
+                              "divide only by the largest of the four: it is at least 1/2",
+                              "division by zero")
+
+
+# --- 05.5: slerp --------------------------------------------------------------------------------
+
+
+def _slerp_weights(q0, q1, t, omega):
+    """``(sin((1 - t) Ω) q0 + sin(t Ω) q1) / sin Ω`` (NaN, without a warning, at Ω = 0)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return (np.sin((1 - t) * omega) * q0 + np.sin(t * omega) * q1) / np.sin(omega)
+
+
+def _no_flip_slerp(q0, q1, t):
+    """Slerp without replacing q1 by -q1 when q0 . q1 < 0: the long way round."""
+    return _slerp_weights(q0, q1, t, np.arccos(np.clip(np.dot(q0, q1), -1.0, 1.0)))
+
+
+def _nlerp(q0, q1, t):
+    """Normalised linear interpolation (with the sign flip): the right path, not the speed."""
+    q1 = q1 if np.dot(q0, q1) >= 0 else -q1
+    q = (1 - t) * q0 + t * q1
+    return q / np.linalg.norm(q)
+
+
+_Q_A = sc.axis_angle_to_quat([1.0, 2.0, -1.0], 0.4)
+_Q_B = sc.axis_angle_to_quat([-0.5, 1.0, 2.0], 2.2)
+_Q_C = sc.axis_angle_to_quat([0.3, -0.4, 1.0], 5.5)      # q_a . q_c < 0: needs the flip
+#: (where, q0, q1, t) of 05.5; the near-parallel pair is 1e-9 rad apart (q0 . q1 rounds to 1).
+_SLERP_CASES = (
+    ("for q0 . q1 > 0, t = 0.3", _Q_A, _Q_B, 0.3),
+    ("for q0 . q1 < 0, t = 0.25", _Q_A, _Q_C, 0.25),
+    ("at t = 0", _Q_A, _Q_B, 0.0),
+    ("at t = 1", _Q_A, _Q_B, 1.0),
+    ("for two quaternions 1e-9 rad apart, t = 0.5", _Q_B,
+     sc.quat_multiply(_Q_B, sc.axis_angle_to_quat([0.0, 1.0, 0.0], 1e-9)), 0.5),
+    ("for q1 = q0, t = 0.7", _Q_B, _Q_B.copy(), 0.7),
+)
 
 
 @exercise(
     "05.5",
+    kind="implement",
+    todo="write slerp(q0, q1, t) for unit quaternions q0, q1 and a number t in [0, 1]",
+    verified="slerp takes the shorter arc (q1 -> -q1 when q0 . q1 < 0), turns at constant speed, "
+             "hits both ends, and stays finite for (nearly) parallel quaternions",
+    hint="d = q0 . q1; if d < 0: q1, d = -q1, -d; if d is close to 1, interpolate linearly and "
+         "normalise; else Ω = arccos d and (sin((1 - t) Ω) q0 + sin(t Ω) q1) / sin Ω",
+    forbidden=("slamcourse.quat_slerp", "scipy.spatial.transform.Slerp",
+               "scipy.spatial.transform.Rotation"),
+)
+def _check_slerp(answer):
+    f = student_function(answer, "slerp")
+    for where, q0, q1, t in _SLERP_CASES:
+        got = np.asarray(call(f, q0, q1, t), dtype=float)
+        if got.shape == (4,) and not np.all(np.isfinite(got)):
+            raise NotYetRight(f"{where}: your slerp returned {fmt(got)}: sin Ω = 0 when q0 . q1 "
+                              "rounds to 1, and the formula divides 0 by 0",
+                              "when q0 . q1 > 1 - 1e-10 interpolate linearly and normalise (the "
+                              "arc is then a straight line to 1e-20)", "near-parallel")
+        got = as_result_array(got, (4,), f"slerp(q0, q1, t) {where}")
+        expected = sc.quat_slerp(q0, q1, t)
+        mistakes = [
+            Mistake(_no_flip_slerp(q0, q1, t),
+                    f"{where}: your slerp takes the long way round: q0 . q1 < 0 means q1 is more "
+                    "than a half turn away on the sphere, and -q1 (the same rotation) is nearer",
+                    "if np.dot(q0, q1) < 0: q1 = -q1", "no sign flip"),
+            Mistake(sc.quat_slerp(q0, q1, 1 - t),
+                    f"{where}: t runs the wrong way: your slerp is at q1 for t = 0",
+                    "q0 gets the weight sin((1 - t) Ω)", "t reversed"),
+            Mistake(_nlerp(q0, q1, t),
+                    f"{where}: you interpolated linearly and normalised (nlerp): the path is "
+                    "right, but the speed is not constant",
+                    "use the sine weights; the linear formula only for nearly parallel q0, q1",
+                    "nlerp"),
+        ]
+        _diagnose_up_to_sign(got, expected, mistakes, where, tol=1e-12)
+
+
+# --- 05.6: which quaternions survive the storage-order trap -------------------------------------
+
+#: The choices of 05.6, as a TUM file stores them, [qx, qy, qz, qw].
+STORAGE_CHOICES = {
+    "a": [0.0, 0.0, 0.0, 1.0],
+    "b": [0.5, 0.5, 0.5, 0.5],
+    "c": [0.0, 0.0, 0.3826834, 0.9238795],
+    "d": [0.5, -0.5, 0.5, -0.5],
+    "e": [1.0, 0.0, 0.0, 0.0],
+}
+
+
+def harmless_choices() -> set[str]:
+    """The letters whose four numbers, read as [w, x, y, z], give the file's own rotation."""
+    return {letter for letter, xyzw in STORAGE_CHOICES.items()
+            if np.allclose(sc.quat_to_matrix(np.roll(xyzw, 1)), sc.quat_to_matrix(xyzw))}
+
+
+_STORAGE_WHY = {
+    "a": "(a) is the identity in the file, but read as [w, x, y, z] it has w = 0: half a turn "
+         "about z",
+    "c": "(c), 45° of yaw, becomes 180° about [0, 0.383, 0.924] (w = 0 again)",
+    "e": "(e) is half a turn about x in the file, [0, 1, 0, 0] as [w, x, y, z]; read wrongly it "
+         "is [1, 0, 0, 0], the identity",
+    "b": "(b) is harmless: shifting [0.5, 0.5, 0.5, 0.5] by one place gives the same numbers",
+    "d": "(d) is harmless too: shifting [0.5, -0.5, 0.5, -0.5] by one place gives its negative, "
+         "and -q is the same rotation as q",
+}
+
+
+def _letters(answer) -> set[str]:
+    """The student's choice as a set of letters: "bd", "b, d", {"b", "d"} or ["b", "d"]."""
+    if isinstance(answer, str):
+        return {ch for ch in answer.lower() if ch.isalpha()}
+    if isinstance(answer, (set, frozenset, list, tuple)) and all(isinstance(x, str)
+                                                                 for x in answer):
+        return {x.strip().lower() for x in answer}
+    raise NotYetRight(f"expected letters, got {fmt(answer)}", 'e.g. harmless = "ae"')
+
+
+@exercise(
+    "05.6",
     kind="predict",
-    todo="predict the axis (wrong_axis) and the angle in degrees (wrong_angle_deg) that "
-         "[0, 0, 0.3826834, 0.9238795] means when it is read as [w, x, y, z]",
-    verified="read as [w, x, y, z], the 45-degree yaw of the file becomes a 180-degree turn "
-             "about [0, 0.383, 0.924]: w = 0 means half a turn",
-    hint="w = q[0] = 0, so θ = 2 arccos(0); the axis is q[1:] / |q[1:]|",
+    todo="set harmless to the letters of the quaternions that survive the trap, e.g. \"ae\"",
+    verified="(b) and (d): read as [w, x, y, z] the numbers are shifted by one place, which gives "
+             "the same rotation only if the shift gives q or -q",
+    hint="the true quaternion is np.roll(file, 1); the wrongly read one is the file itself; when "
+         "are they equal up to sign?",
+    reveal="Why: " + "; ".join(_STORAGE_WHY[k] for k in "acebd") + ".",
 )
 def _check_storage_order(answer):
-    if is_placeholder(answer) or (isinstance(answer, (tuple, list))
-                                  and any(is_placeholder(a) for a in answer)):
+    if is_placeholder(answer):
         raise NotAttempted
-    if not isinstance(answer, (tuple, list)) or len(answer) != 2:
-        raise NotYetRight(f"expected (wrong_axis, wrong_angle_deg), got {fmt(answer)}",
-                          "two values: an axis (3 numbers) and an angle in degrees")
-    axis = as_result_array(answer[0], (3,), "wrong_axis")
-    angle = as_result_array(answer[1], (), "wrong_angle_deg")
-    angle_mistakes = [
-        Mistake(45.0, "45 degrees about z is what the file means (it stores [x, y, z, w]); the "
-                "question is what [w, x, y, z] code makes of the same four numbers",
-                "read the numbers in the order w, x, y, z"),
-        Mistake(90.0, "the angle is 2 arccos(w): you forgot the factor 2",
-                "θ = 2 arccos(q0)"),
-        Mistake(np.pi, "give the angle in degrees, not radians", "180 / pi"),
-    ]
-    diagnose(angle, 180.0, angle_mistakes, "angle", tol=1e-3)
-    expected = TUM_QUATERNION_XYZW[1:] / np.linalg.norm(TUM_QUATERNION_XYZW[1:])
-    if close(axis, -expected, 1e-5):
-        return  # at 180 degrees the axes n and -n give the same rotation
-    axis_mistakes = [
-        Mistake(np.array([0.0, 0.0, 1.0]),
-                "z is the axis the file means; read as [w, x, y, z] the axis is q[1:]",
-                "the axis is the vector part [q1, q2, q3] / sin(θ/2)"),
-    ]
-    diagnose(axis, expected, axis_mistakes, "axis", tol=1e-5)
+    chosen, right = _letters(answer), harmless_choices()
+    if unknown := chosen - set(STORAGE_CHOICES):
+        raise NotYetRight(f"{', '.join(sorted(unknown))} is not one of the choices a to e",
+                          "answer with letters a to e")
+    if chosen == right:
+        return
+    wrongly_chosen = sorted(chosen - right)
+    if wrongly_chosen:
+        name = "identity thought safe" if "a" in wrongly_chosen else "harmful thought safe"
+        raise NotYetRight("; ".join(_STORAGE_WHY[k] for k in wrongly_chosen),
+                          "compare np.roll(file, 1) with the file, up to sign", name)
+    raise NotYetRight("; ".join(_STORAGE_WHY[k] for k in sorted(right - chosen)),
+                      "q and -q are the same rotation", "sign overlooked")
+
+
+# --- 05.7: the small-angle update ---------------------------------------------------------------
+
+
+def _small_update(q, delta, half=0.5, left=False, normalise=True):
+    """``q [1, delta/2]`` (``left``: ``[1, delta/2] q``), normalised; wrong variants by flags."""
+    dq = np.concatenate([[1.0], half * np.asarray(delta, dtype=float)])
+    out = sc.quat_multiply(dq, q) if left else sc.quat_multiply(q, dq)
+    return out / np.linalg.norm(out) if normalise else out
+
+
+_UPDATE_CASES = (
+    ("for q of 1 rad about [1, 2, 2] and δ = [0.01, -0.02, 0.005]",
+     sc.axis_angle_to_quat([1.0, 2.0, 2.0], 1.0), np.array([0.01, -0.02, 0.005])),
+    ("for q = identity and δ = [0, 0, 0.03]", np.array([1.0, 0.0, 0.0, 0.0]),
+     np.array([0.0, 0.0, 0.03])),
+    ("for δ = 0", sc.axis_angle_to_quat([0.0, 1.0, 0.0], 2.0), np.zeros(3)),
+)
+
+
+@exercise(
+    "05.7",
+    kind="implement",
+    todo="write small_update(q, delta): q turned by the small body-frame rotation vector delta, to "
+         "first order, as a unit quaternion",
+    verified="small_update is q [1, δ/2] / |q [1, δ/2]|: the first-order quaternion of δ, on "
+             "the right (body frame), renormalised",
+    hint="dq = [1, δ/2] (no sin, no cos); q_new = q dq, divided by its norm",
+    forbidden=("slamcourse.rotvec_to_quat", "slamcourse.axis_angle_to_quat",
+               "slamcourse.rotvec_to_matrix", "scipy.spatial.transform.Rotation"),
+)
+def _check_small_update(answer):
+    f = student_function(answer, "small_update")
+    for where, q, delta in _UPDATE_CASES:
+        got = as_result_array(call(f, q, delta), (4,), f"small_update(q, delta) {where}")
+        exact = sc.quat_multiply(q, sc.rotvec_to_quat(delta))
+        mistakes = [
+            Mistake(_small_update(q, delta, half=1.0),
+                    f"{where}: you used [1, δ]: that turns by about twice δ",
+                    "the vector part of a quaternion is sin(θ/2) n ≈ δ/2", "full delta"),
+            Mistake(_small_update(q, delta, left=True),
+                    f"{where}: you multiplied on the left, [1, δ/2] q: that turns about the "
+                    "world axes; a body-frame update goes on the right",
+                    "q_new = q [1, δ/2]", "left multiplied"),
+            Mistake(_small_update(q, delta, normalise=False),
+                    f"{where}: your quaternion is not a unit one: |[1, δ/2]| = "
+                    "sqrt(1 + |δ|²/4) > 1, and the norm grows with every update",
+                    "divide by np.linalg.norm(q_new)", "not normalised"),
+            Mistake(exact,
+                    f"{where}: you returned the exact update q exp(δ/2): right as a rotation, "
+                    "but the exercise is the first-order form, which needs no sin and cos",
+                    "dq = [1, δ/2], then normalise", "exact exponential"),
+        ]
+        diagnose(got, _small_update(q, delta), mistakes, where, tol=1e-13)
