@@ -43,20 +43,20 @@ def unit(q):
     return np.asarray(q, dtype=float) / np.linalg.norm(q)
 
 
-# --- 06.1 views or copies ---------------------------------------------------------------------
+# --- 06.2 views or copies ---------------------------------------------------------------------
 
 
 def test_views_right_answer_also_with_numpy_bools():
-    assert_correct("06.1", (True, False, True, False))
-    assert_correct("06.1", [np.True_, np.False_, np.True_, np.False_])
+    assert_correct("06.2", (True, False, True, False))
+    assert_correct("06.2", [np.True_, np.False_, np.True_, np.False_])
 
 
 def test_views_everything_a_copy():
-    assert_diagnosis("06.1", (False, False, False, False), "no statement changes A", "views")
+    assert_diagnosis("06.2", (False, False, False, False), "no statement changes A", "views")
 
 
 def test_views_everything_a_view():
-    assert_diagnosis("06.1", (True, True, True, True), "every statement changes A", "copy")
+    assert_diagnosis("06.2", (True, True, True, True), "every statement changes A", "copy")
 
 
 @pytest.mark.parametrize(("answer", "fragment"), [
@@ -66,101 +66,60 @@ def test_views_everything_a_view():
     ((True, False, True, True), "(4) A[[0, 1]] is a copy"),
 ])
 def test_views_each_statement_has_its_own_diagnosis(answer, fragment):
-    assert_diagnosis("06.1", answer, fragment)
+    assert_diagnosis("06.2", answer, fragment)
 
 
 def test_views_wrong_form_and_placeholders():
-    assert_diagnosis("06.1", "TFTF", "four booleans")
-    assert_diagnosis("06.1", (1, 0, 1, 0), "four booleans")
-    assert line_of("06.1", (True, ..., True, False)).startswith("Exercise 06.1: not attempted yet")
+    assert_diagnosis("06.2", "TFTF", "four booleans")
+    assert_diagnosis("06.2", (1, 0, 1, 0), "four booleans")
+    assert line_of("06.2", (True, ..., True, False)).startswith("Exercise 06.2: not attempted yet")
 
 
-# --- 06.2 top-left identity -------------------------------------------------------------------
+# --- 06.3 a batch of transforms ----------------------------------------------------------------
 
 
-def test_block_right_answer_in_another_style():
-    def top_left_identity(A):
-        B = A.astype(float)
-        B[0:3, 0:3] = np.identity(3)
-        return B
-
-    assert_correct("06.2", top_left_identity)
-
-
-def test_block_changes_a_in_place_and_returns_it():
-    def top_left_identity(A):
-        B = A
-        B[:3, :3] = np.eye(3)
-        return B
-
-    assert_diagnosis("06.2", top_left_identity, "changed A itself", "A.copy()")
+def make_transforms(R, t, corner=1.0, t_as_row=False, transpose=False):
+    T = np.zeros((len(R), 4, 4))
+    T[:, :3, :3] = np.swapaxes(R, -1, -2) if transpose else R
+    if t_as_row:
+        T[:, 3, :3] = t
+    else:
+        T[:, :3, 3] = t
+    T[:, 3, 3] = corner
+    return T
 
 
-def test_block_changes_a_in_place_and_returns_nothing():
-    def top_left_identity(A):
-        A[:3, :3] = np.eye(3)
+def test_transforms_right_also_by_concatenation():
+    assert_correct("06.3", make_transforms)
 
-    assert_diagnosis("06.2", top_left_identity, "changed A itself")
+    def stacked(R, t):
+        top = np.concatenate([R, t[:, :, None]], axis=2)
+        bottom = np.broadcast_to([0.0, 0.0, 0.0, 1.0], (len(R), 1, 4))
+        return np.concatenate([top, bottom], axis=1)
 
-
-def test_block_written_through_chained_fancy_indexing():
-    def top_left_identity(A):
-        B = A.astype(float)
-        B[[0, 1, 2]][:, [0, 1, 2]] = np.eye(3)
-        return B
-
-    assert_diagnosis("06.2", top_left_identity, "A unchanged", "temporary copy")
+    assert_correct("06.3", stacked)
 
 
-def test_block_one_based():
-    def top_left_identity(A):
-        B = A.astype(float)
-        B[1:4, 1:4] = np.eye(3)
-        return B
-
-    assert_diagnosis("06.2", top_left_identity, "counting from 1")
-
-
-def test_block_four_by_four():
-    def top_left_identity(A):
-        B = A.astype(float)
-        B[:4, :4] = np.eye(4)
-        return B
-
-    assert_diagnosis("06.2", top_left_identity, "4 x 4 block")
+@pytest.mark.parametrize(("kwargs", "name"), [
+    ({"corner": 0.0}, "no homogeneous 1"),
+    ({"t_as_row": True}, "t in the bottom row"),
+    ({"transpose": True}, "R transposed"),
+])
+def test_transforms_mistakes(kwargs, name):
+    line = run_check("06.3", lambda R, t: make_transforms(R, t, **kwargs))
+    assert line.mistake == name, line
 
 
-def test_block_only_the_diagonal():
-    def top_left_identity(A):
-        B = A.astype(float)
-        for i in range(3):
-            B[i, i] = 1.0
-        return B
-
-    assert_diagnosis("06.2", top_left_identity, "only the diagonal")
+def test_transforms_one_pose_only_and_library():
+    assert_diagnosis("06.3", lambda R, t: make_transforms(R[:1], t[:1])[0], "shape (5, 4, 4)")
+    assert run_check("06.3", sc.make_transform).mistake == "library shortcut"
 
 
-def test_block_whole_identity():
-    def top_left_identity(A):
-        return np.eye(*A.shape)
-
-    assert_diagnosis("06.2", top_left_identity, "identity of the whole size")
-
-
-def test_block_exception_is_reported():
-    def top_left_identity(A):
-        B = A.astype(float)
-        B[:3][:3] = np.eye(3)  # rows 0-2, all columns: cannot broadcast (3, 3) into (3, 5)
-        return B
-
-    assert_diagnosis("06.2", top_left_identity, "ValueError")
-
-
-# --- 06.3 solve with Cholesky -----------------------------------------------------------------
+# --- 06.1 solve with Cholesky -----------------------------------------------------------------
 
 
 def test_cholesky_right_answer_with_cho_solve():
-    assert_correct("06.3", lambda A, b: cho_solve(cho_factor(A), b))
+    assert_correct("06.1", lambda A, b: cho_solve(cho_factor(A), b))
 
 
 def test_cholesky_forward_substitution_only():
@@ -168,7 +127,7 @@ def test_cholesky_forward_substitution_only():
         L = np.linalg.cholesky(A)
         return solve_triangular(L, b, lower=True)
 
-    assert_diagnosis("06.3", solve_cholesky, "second triangular solve", "is missing")
+    assert_diagnosis("06.1", solve_cholesky, "second triangular solve", "is missing")
 
 
 def test_cholesky_l_twice():
@@ -177,7 +136,7 @@ def test_cholesky_l_twice():
         y = solve_triangular(L, b, lower=True)
         return solve_triangular(L, y, lower=True)
 
-    assert_diagnosis("06.3", solve_cholesky, "used L again")
+    assert_diagnosis("06.1", solve_cholesky, "used L again")
 
 
 def test_cholesky_second_solve_lower_true():
@@ -186,7 +145,7 @@ def test_cholesky_second_solve_lower_true():
         y = solve_triangular(L, b, lower=True)
         return solve_triangular(L.T, y, lower=True)
 
-    assert_diagnosis("06.3", solve_cholesky, "lower triangle of L^T")
+    assert_diagnosis("06.1", solve_cholesky, "lower triangle of L^T")
 
 
 def test_cholesky_first_solve_without_lower():
@@ -195,11 +154,11 @@ def test_cholesky_first_solve_without_lower():
         y = solve_triangular(L, b)
         return solve_triangular(L.T, y)
 
-    assert_diagnosis("06.3", solve_cholesky, "upper triangle of L", "lower=True")
+    assert_diagnosis("06.1", solve_cholesky, "upper triangle of L", "lower=True")
 
 
 def test_cholesky_lu_does_not_refuse_the_indefinite_matrix():
-    assert_diagnosis("06.3", np.linalg.solve, "instead of raising LinAlgError", "LU")
+    assert_diagnosis("06.1", np.linalg.solve, "instead of raising LinAlgError", "LU")
 
 
 def test_cholesky_error_swallowed():
@@ -209,26 +168,31 @@ def test_cholesky_error_swallowed():
         except np.linalg.LinAlgError:
             return np.zeros_like(b)
 
-    assert_diagnosis("06.3", solve_cholesky, "instead of raising LinAlgError")
+    assert_diagnosis("06.1", solve_cholesky, "instead of raising LinAlgError")
 
 
 def test_cholesky_other_exception_is_reported():
     def solve_cholesky(A, b):
         return np.linalg.cholesky(A) @ np.append(b, 0.0)  # one entry too many
 
-    assert_diagnosis("06.3", solve_cholesky, "raised ValueError")
+    assert_diagnosis("06.1", solve_cholesky, "raised ValueError")
 
 
 # --- 06.4 two robots --------------------------------------------------------------------------
 
 
-def test_two_robots_right_answer_with_slamcourse():
+def test_two_robots_with_slamcourse_is_a_library_shortcut():
     def point_in_robot2(q1, t1, q2, t2, p1):
         T_1w = sc.make_transform(sc.quat_to_matrix(q1), t1)
         T_2w = sc.make_transform(sc.quat_to_matrix(q2), t2)
         return sc.transform_points(T_2w @ sc.transform_inverse(T_1w), p1)
 
-    assert_correct("06.4", point_in_robot2)
+    assert run_check("06.4", point_in_robot2).mistake == "library shortcut"
+
+
+def test_views_explained_only_once_answered():
+    assert run_check("06.2", ...).reveal is None
+    assert "A[1, 0]" in run_check("06.2", (True, True, True, True)).reveal
 
 
 def test_two_robots_scalar_last():
@@ -301,19 +265,50 @@ def test_two_robots_wrong_shape():
 # --- 06.5 relative pose -----------------------------------------------------------------------
 
 
-def test_relative_pose_right_answer_with_a_general_inverse():
-    assert_correct("06.5", lambda T_wa, T_wb: np.linalg.inv(T_wa) @ T_wb)
+def inverse(T):
+    """T^{-1} of a rigid transform, written out: [[R^T, -R^T t], [0, 1]]."""
+    T_inv = np.eye(4)
+    T_inv[:3, :3] = T[:3, :3].T
+    T_inv[:3, 3] = -T[:3, :3].T @ T[:3, 3]
+    return T_inv
+
+
+def test_relative_pose_right_answer_from_the_blocks():
+    def relative_pose(T_wa, T_wb):
+        T = np.eye(4)
+        T[:3, :3] = T_wa[:3, :3].T @ T_wb[:3, :3]
+        T[:3, 3] = T_wa[:3, :3].T @ (T_wb[:3, 3] - T_wa[:3, 3])
+        return T
+
+    assert_correct("06.5", relative_pose)
+    assert_correct("06.5", lambda T_wa, T_wb: inverse(T_wa) @ T_wb)
 
 
 @pytest.mark.parametrize(("relative_pose", "fragment"), [
-    (lambda T_wa, T_wb: np.linalg.inv(T_wb) @ T_wa, "T_ba"),
-    (lambda T_wa, T_wb: T_wb @ np.linalg.inv(T_wa), "expressed in the world frame"),
-    (lambda T_wa, T_wb: T_wa @ np.linalg.inv(T_wb), "wrong order"),
+    (lambda T_wa, T_wb: inverse(T_wb) @ T_wa, "T_ba"),
+    (lambda T_wa, T_wb: T_wb @ inverse(T_wa), "expressed in the world frame"),
+    (lambda T_wa, T_wb: T_wa @ inverse(T_wb), "wrong order"),
     (lambda T_wa, T_wb: T_wa.T @ T_wb, "transposed the whole 4 x 4"),
     (lambda T_wa, T_wb: T_wb - T_wa, "subtracted"),
 ], ids=["T_ba", "world-frame motion", "reversed product", "transpose", "difference"])
 def test_relative_pose_mistakes(relative_pose, fragment):
     assert_diagnosis("06.5", relative_pose, fragment)
+
+
+def test_relative_pose_translation_not_rotated():
+    def relative_pose(T_wa, T_wb):
+        T = np.eye(4)
+        T[:3, :3] = T_wa[:3, :3].T @ T_wb[:3, :3]
+        T[:3, 3] = T_wa[:3, :3].T @ T_wb[:3, 3] - T_wa[:3, 3]
+        return T
+
+    assert run_check("06.5", relative_pose).mistake == "t_wa not rotated"
+
+
+def test_relative_pose_library_inverse_is_refused():
+    for shortcut in (lambda T_wa, T_wb: np.linalg.inv(T_wa) @ T_wb,
+                     lambda T_wa, T_wb: sc.transform_inverse(T_wa) @ T_wb):
+        assert run_check("06.5", shortcut).mistake == "library shortcut"
 
 
 # --- 06.6 rotation travelled ------------------------------------------------------------------

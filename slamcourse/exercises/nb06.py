@@ -1,18 +1,19 @@
 r"""Checks of notebook 06, the Eigen practice done in numpy.
 
-- 06.1 (predict) which of four statements change ``A``: views (basic slices, ``.T``) vs copies
-  (fancy indexing); catches "everything is a copy", "everything is a view" and each statement.
-- 06.2 (implement) ``top_left_identity(A)``: a copy of ``A`` whose top-left 3 x 3 block is the
-  identity (book exercise 5); catches changing ``A`` in place, a block written into a temporary
-  copy, 1-based indexing, a 4 x 4 block, only the diagonal set, the whole matrix replaced.
-- 06.3 (implement) ``solve_cholesky(A, b)`` (book exercise 6); catches the missing back
+- 06.1 (implement) ``solve_cholesky(A, b)`` (book exercise 6); catches the missing back
   substitution, ``L`` instead of ``L^T``, a triangular solve that reads the wrong triangle, and
   an LU / inverse solve that does not refuse an indefinite matrix.
+- 06.2 (predict) which of four statements change ``A``: views (basic slices, ``.T``) vs copies
+  (fancy indexing); catches "everything is a copy", "everything is a view" and each statement.
+- 06.3 (implement) ``make_transforms(R, t)``: a batch of 4 x 4 transforms assembled from
+  blocks; catches the missing homogeneous 1, ``t`` in the bottom row, transposed rotations and
+  ``sc.make_transform``.
 - 06.4 (implement) ``point_in_robot2(q1, t1, q2, t2, p1)``: the two-robot problem of the book's
   §3.6.2; catches quaternions read ``[x, y, z, w]``, no normalisation, inverted poses, the
   inverse without ``R^T`` on the translation, the world point, the way back (2 -> 1).
-- 06.5 (implement) ``relative_pose(T_wa, T_wb)`` = ``T_ab``; catches ``T_ba``, the product in
-  the wrong order, ``T^T`` for ``T^{-1}`` and the difference of matrices.
+- 06.5 (implement) ``relative_pose(T_wa, T_wb)`` = ``T_ab``, from the blocks (no library
+  inverse); catches ``T_ba``, the product in the wrong order, ``T^T`` for ``T^{-1}``, the
+  difference of matrices and ``t_wa`` not rotated.
 - 06.6 (implement) ``rotation_travelled(poses)``: the summed angle between consecutive
   orientations; catches the net rotation, differences of absolute angles, summed yaw changes,
   degrees, and ``arccos`` without clipping.
@@ -37,9 +38,9 @@ from ._framework import (
     student_function,
 )
 
-# --- 06.1 -------------------------------------------------------------------------------------
+# --- 06.2 -------------------------------------------------------------------------------------
 
-#: The four statements of 06.1 (each run on a fresh ``A = np.zeros((4, 4))``) and whether they
+#: The four statements of 06.2 (each run on a fresh ``A = np.zeros((4, 4))``) and whether they
 #: change ``A``, with what to say to someone who predicted the opposite.
 VIEW_STATEMENTS = (
     ("B = A[:2, :2]; B += 1", True,
@@ -56,11 +57,12 @@ VIEW_STATEMENTS = (
 )
 
 
-@exercise("06.1", kind="predict",
+@exercise("06.2", kind="predict",
           todo="set changes_A = (True or False for each of the four statements)",
           verified="basic slices and .T are views that write into A; fancy indexing copies, also "
                    "on the left of a chained assignment",
-          hint="np.shares_memory(A, B) tells whether B is a view of A")
+          hint="np.shares_memory(A, B) tells whether B is a view of A",
+          reveal="What happens: " + "; ".join(why for _, _, why in VIEW_STATEMENTS) + ".")
 def _check_views(answer):
     if is_placeholder(answer) or (isinstance(answer, tuple | list)
                                   and any(is_placeholder(a) for a in answer)):
@@ -85,92 +87,60 @@ def _check_views(answer):
     raise NotYetRight("; ".join(wrong))
 
 
-# --- 06.2 -------------------------------------------------------------------------------------
+# --- 06.3 -------------------------------------------------------------------------------------
 
 
-def _block_cases():
-    """The matrices of 06.2: a 4 x 5 of small numbers (short to print in a diagnosis), random
-    6 x 6 and 100 x 100 (the book's "large matrix"), a 3 x 3 (the block is all of it), a 4 x 7
-    and an integer matrix."""
-    rng = np.random.default_rng(6)
+def _transforms(R, t, rotation_block=None, translation_row=False, corner=1.0):
+    """``(N, 4, 4)`` transforms from ``R`` and ``t``; the keywords build the wrong variants."""
+    T = np.zeros((len(R), 4, 4))
+    T[:, :3, :3] = R if rotation_block is None else rotation_block
+    if translation_row:
+        T[:, 3, :3] = t
+    else:
+        T[:, :3, 3] = t
+    T[:, 3, 3] = corner
+    return T
+
+
+def _transform_cases():
+    """(where, R, t) of 06.3: five random poses, a single one, and a batch of none."""
+    rng = np.random.default_rng(62)
+    R = sc.rotvec_to_matrix(rng.normal(size=(5, 3)))
+    t = rng.normal(size=(5, 3))
     return (
-        np.arange(1.0, 21.0).reshape(4, 5),
-        rng.uniform(-1.0, 1.0, (6, 6)),
-        rng.uniform(-1.0, 1.0, (100, 100)),
-        rng.uniform(-1.0, 1.0, (3, 3)),
-        rng.uniform(-1.0, 1.0, (4, 7)),
-        np.arange(1, 26).reshape(5, 5),
+        ("for a batch of 5 poses", R, t),
+        ("for a batch of 1 pose", R[:1], t[:1]),
+        ("for an empty batch (0 poses)", R[:0], t[:0]),
     )
 
 
-def _with_block(A, rows, cols, block):
-    """A copy of ``A`` with ``A[rows, cols] = block``."""
-    B = np.array(A, dtype=float)
-    B[rows, cols] = block
-    return B
-
-
-def _block_mistakes(A):
-    n, m = A.shape
-    mistakes = [
-        Mistake(np.array(A, dtype=float),
-                "your result is A unchanged: the identity went into a temporary copy (chained "
-                "fancy indexing such as B[[0, 1, 2]][:, [0, 1, 2]] = ..., or a block taken with "
-                ".copy() and then filled)",
-                "assign through one basic slice: B[:3, :3] = np.eye(3)"),
-        Mistake(_with_block(A, range(3), range(3), 1.0),
-                "you set only the diagonal of the block to 1: its off-diagonal entries must be 0",
-                "assign the whole block: B[:3, :3] = np.eye(3)"),
-    ]
-    if n >= 4 and m >= 4:
-        mistakes += [
-            Mistake(_with_block(A, slice(1, 4), slice(1, 4), np.eye(3)),
-                    "you set rows and columns 1 to 3 (counting from 1, as in MATLAB): numpy "
-                    "counts from 0, and the top-left block is rows and columns 0, 1, 2",
-                    "B[:3, :3] = np.eye(3), i.e. B[0:3, 0:3]"),
-            Mistake(_with_block(A, slice(0, 4), slice(0, 4), np.eye(4)),
-                    "you set a 4 x 4 block: A[:4, :4] is rows 0 to 3; the stop index is "
-                    "excluded, so the 3 x 3 block is A[:3, :3]",
-                    "B[:3, :3] = np.eye(3)"),
-            Mistake(np.eye(n, m),
-                    "you returned an identity of the whole size: only the top-left 3 x 3 block "
-                    "changes, the rest of A stays",
-                    "start from B = A.copy()"),
+@exercise("06.3", kind="implement",
+          todo="write the body of make_transforms(R, t) and run the check again",
+          verified="make_transforms builds [[R_i, t_i], [0, 1]] for every pose of a batch (5, 1 "
+                   "and 0 poses) with block assignments",
+          hint="T = np.zeros((len(R), 4, 4)); T[:, :3, :3] = R; T[:, :3, 3] = t; T[:, 3, 3] = 1",
+          forbidden=("slamcourse.make_transform", "scipy.spatial.transform.RigidTransform"))
+def _check_make_transforms(answer):
+    fn = student_function(answer, "make_transforms")
+    for where, R, t in _transform_cases():
+        got = as_result_array(call(fn, R, t), (len(R), 4, 4), f"make_transforms(R, t) {where}")
+        mistakes = [
+            Mistake(_transforms(R, t, corner=0.0),
+                    f"{where}: the bottom-right entry is 0: a homogeneous transform has "
+                    "[0, 0, 0, 1] as its last row, or points lose their 1",
+                    "T[:, 3, 3] = 1", "no homogeneous 1"),
+            Mistake(_transforms(R, t, translation_row=True),
+                    f"{where}: t is in the bottom row: it is the last column, T p = R p + t",
+                    "T[:, :3, 3] = t (rows 0..2, column 3)", "t in the bottom row"),
+            Mistake(_transforms(R, t, rotation_block=np.swapaxes(R, -1, -2)),
+                    f"{where}: the rotation blocks are transposed: R.T of a batch swaps the batch "
+                    "axis too, and the block wants R itself",
+                    "T[:, :3, :3] = R", "R transposed"),
         ]
-    return mistakes
+        diagnose(got, sc.make_transform(R, t), mistakes, where)
 
 
-def _changes_its_argument(fn, A) -> bool:
-    """Whether the student's ``fn`` writes into the array it is given (run on a probe copy)."""
-    probe = np.array(A)
-    try:
-        fn(probe)
-    except Exception:  # noqa: BLE001 (call() reports the student's exception)
-        return False
-    return not np.array_equal(probe, A)
-
-
-@exercise("06.2", kind="implement",
-          todo="write the body of top_left_identity(A) and run the check again",
-          verified="top_left_identity returns a new matrix with the 3 x 3 identity in the top-left "
-                   "corner and A's other entries, for 3 x 3 up to 100 x 100, non-square and "
-                   "integer A, and leaves A unchanged",
-          hint="B = A.astype(float) (a copy), then B[:3, :3] = np.eye(3)")
-def _check_top_left_identity(answer):
-    fn = student_function(answer, "top_left_identity")
-    for A in _block_cases():
-        kind = "integer " if A.dtype.kind == "i" else ""
-        where = f"for a {A.shape[0]} x {A.shape[1]} {kind}A"
-        if _changes_its_argument(fn, A):
-            raise NotYetRight(f"{where} your function changed A itself: B = A does not copy, "
-                              "it is a second name for the same array",
-                              "start from B = A.copy() (or A.astype(float)) and return B")
-        got = as_result_array(call(fn, A), A.shape, f"top_left_identity(A) {where}")
-        expected = _with_block(A, slice(0, 3), slice(0, 3), np.eye(3))
-        diagnose(got, expected, _block_mistakes(A), where, tol=0.0)
-
-
-# --- 06.3 -------------------------------------------------------------------------------------
+# --- 06.1 -------------------------------------------------------------------------------------
 
 
 def _spd(n, condition, rng):
@@ -180,7 +150,7 @@ def _spd(n, condition, rng):
 
 
 def _cholesky_cases():
-    """(A, b) of 06.3: a 1 x 1, a diagonal, a random 5 x 5, the book's 50 x 50 ``M M^T`` and an
+    """(A, b) of 06.1: a 1 x 1, a diagonal, a random 5 x 5, the book's 50 x 50 ``M M^T`` and an
     ill-conditioned 8 x 8 (condition number 1e6)."""
     rng = np.random.default_rng(63)
     M = rng.uniform(-1.0, 1.0, (50, 50))
@@ -234,7 +204,7 @@ def _refuses(fn, A, b):
         return "refused"
 
 
-@exercise("06.3", kind="implement",
+@exercise("06.1", kind="implement",
           todo="write the body of solve_cholesky(A, b) and run the check again",
           verified="solve_cholesky solves A x = b for 1 x 1 up to 50 x 50 symmetric positive "
                    "definite A (also with condition number 1e6) and raises LinAlgError for an "
@@ -334,7 +304,10 @@ def _two_robot_mistakes(q1, t1, q2, t2, p1):
           todo="write the body of point_in_robot2(q1, t1, q2, t2, p1) and run the check again",
           verified="point_in_robot2 gives (-0.0309731, 0.73499, 0.296108) for the syllabus's data "
                    "and the right point for random and identity poses",
-          hint="normalise q1, q2; R_k from the quaternion; p_w = R1^T (p1 - t1); p2 = R2 p_w + t2")
+          hint="normalise q1, q2; R_k from the quaternion; p_w = R1^T (p1 - t1); p2 = R2 p_w + t2",
+          forbidden=("slamcourse.quat_to_matrix", "slamcourse.quat_rotate",
+                     "slamcourse.make_transform", "slamcourse.transform_inverse",
+                     "slamcourse.transform_points", "scipy.spatial.transform.Rotation"))
 def _check_two_robots(answer):
     fn = student_function(answer, "point_in_robot2")
     for where, (q1, t1, q2, t2, p1) in _two_robot_cases():
@@ -369,21 +342,27 @@ def _relative_pose_mistakes(T_wa, T_wb):
     return [
         Mistake(inv(T_wb) @ T_wa,
                 "you returned T_ba = T_wb^{-1} T_wa, the pose of a in b: the inverse of T_ab",
-                "T_ab = T_aw T_wb = T_wa^{-1} T_wb"),
+                "T_ab = T_aw T_wb = T_wa^{-1} T_wb", "T_ba"),
         Mistake(T_wb @ inv(T_wa),
                 "you returned T_wb T_wa^{-1}: that is the motion from a to b expressed in the "
                 "world frame, not b's pose in a's frame",
-                "T_ab = T_wa^{-1} T_wb: the frame names chain, a<-w then w<-b"),
+                "T_ab = T_wa^{-1} T_wb: the frame names chain, a<-w then w<-b",
+                "world-frame motion"),
         Mistake(T_wa @ inv(T_wb),
                 "you returned T_wa T_wb^{-1}, the products in the wrong order",
-                "T_ab = T_wa^{-1} T_wb"),
+                "T_ab = T_wa^{-1} T_wb", "wrong order"),
         Mistake(T_wa.T @ T_wb,
                 "you transposed the whole 4 x 4 T_wa: T^T is not T^{-1}, because of the "
                 "translation column (only the rotation block has R^{-1} = R^T)",
-                "sc.transform_inverse(T_wa), or build [[R^T, -R^T t], [0, 1]]"),
+                "build T_wa^{-1} = [[R^T, -R^T t], [0, 1]]", "transpose for inverse"),
         Mistake(T_wb - T_wa,
                 "you subtracted the matrices: poses compose by products, not differences",
-                "T_ab = T_wa^{-1} T_wb"),
+                "T_ab = T_wa^{-1} T_wb", "difference"),
+        Mistake(sc.make_transform(T_wa[:3, :3].T @ T_wb[:3, :3],
+                                  T_wa[:3, :3].T @ T_wb[:3, 3] - T_wa[:3, 3]),
+                "your translation is R_wa^T t_wb - t_wa: t_wa is in world coordinates and must "
+                "be rotated into a's frame as well",
+                "t_ab = R_wa^T (t_wb - t_wa)", "t_wa not rotated"),
     ]
 
 
@@ -391,7 +370,9 @@ def _relative_pose_mistakes(T_wa, T_wb):
           todo="write the body of relative_pose(T_wa, T_wb) and run the check again",
           verified="relative_pose gives T_ab = T_wa^{-1} T_wb for random poses, the identity, "
                    "equal poses and a 180-degree turn",
-          hint="T_ab = T_aw T_wb, and T_aw = T_wa^{-1} = [[R^T, -R^T t], [0, 1]]")
+          hint="T_ab = T_wa^{-1} T_wb = [[R_wa^T R_wb, R_wa^T (t_wb - t_wa)], [0, 1]]",
+          forbidden=("slamcourse.transform_inverse", "numpy.linalg.inv", "numpy.linalg.solve",
+                     "numpy.linalg.pinv", "scipy.linalg.inv", "scipy.linalg.solve"))
 def _check_relative_pose(answer):
     fn = student_function(answer, "relative_pose")
     for where, T_wa, T_wb in _relative_pose_cases():
