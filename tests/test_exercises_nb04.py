@@ -180,24 +180,36 @@ def test_expected_combinations_are_what_sympy_derives():
     assert LOCKED_COMBINATIONS == (a + c, a - c)
 
 
+R_XYZ = sym.rotx(a) * sym.roty(b) * sym.rotz(c)
+
+
 def test_combinations_right_up_to_sign_and_assumptions():
-    assert_correct("04.4", (a + c, a - c))
+    assert_correct("04.4", (R_XYZ, a + c, a - c))
     plain_a, plain_c = sp.symbols("a c")         # no real=True: matched by name
-    assert_correct("04.4", (-plain_a - plain_c, plain_c - plain_a))
+    assert_correct("04.4", (R_XYZ, -plain_a - plain_c, plain_c - plain_a))
 
 
 def test_combinations_swapped():
-    assert_diagnosis("04.4", (a - c, a + c), "you swapped the two")
+    assert_diagnosis("04.4", (R_XYZ, a - c, a + c), "you swapped the two")
 
 
 def test_combinations_other_mistakes():
-    assert_diagnosis("04.4", (a + b + c, a - c), "still contains b")
-    assert_diagnosis("04.4", (a + c, a + c), "at b = -pi/2", "a + c is not it")
-    assert_diagnosis("04.4", (a + c + 2 * sp.pi, a - c), "at b = +pi/2",
+    assert_diagnosis("04.4", (R_XYZ, a + b + c, a - c), "still contains b")
+    assert_diagnosis("04.4", (R_XYZ, a + c, a + c), "at b = -pi/2", "a + c is not it")
+    assert_diagnosis("04.4", (R_XYZ, a + c + 2 * sp.pi, a - c), "at b = +pi/2",
                      "plus the constant 2*pi")
-    assert_diagnosis("04.4", (sp.Symbol("x"), a - c), "expected an expression in a and c")
-    assert_diagnosis("04.4", (sym.rotx(a), a - c), "expected one expression")
-    assert_diagnosis("04.4", a + c, "expected the pair (up, down)")
+    assert_diagnosis("04.4", (R_XYZ, sp.Symbol("x"), a - c), "expected an expression in a and c")
+    assert_diagnosis("04.4", (R_XYZ, sym.rotx(a), a - c), "expected one expression")
+    assert_diagnosis("04.4", (a + c, a - c), "expected the triple (R_xyz, up, down)")
+
+
+def test_sequence_matrix_typed_or_wrong():
+    R_up = sym.rotx(a + c) * sym.roty(sp.pi / 2)             # typed in: no b left
+    assert run_check("04.4", (R_up, a + c, a - c)).mistake == "typed result"
+    line = run_check("04.4", (sym.rotz(c) * sym.roty(b) * sym.rotx(a), a + c, a - c))
+    assert line.mistake == "reversed order", line
+    assert_diagnosis("04.4", (sym.rotx(a) * sym.roty(b), a + c, a - c), "is not Rx(a) Ry(b) Rz(c)")
+    assert_diagnosis("04.4", (sp.eye(2) * b, a + c, a - c), "3 x 3")
 
 
 def test_extraction_library_shortcuts_are_refused():

@@ -7,8 +7,9 @@ r"""Checks of notebook 04, Euler angles and gimbal lock.
 - 04.2 (compute) a second triple with the same matrix at pitch = +90° and at -90°; catches the
   given triple itself, the shift rule of the other lock, and degrees.
 - 04.3 (predict) what the extracted roll does at pitch = 89.9999° under a 1e-6 rad disturbance.
-- 04.4 (derive) with sympy: which combination of the outer angles survives when the X-Y-Z
-  sequence locks at b = ±90°; catches the two swapped, the Z-Y-X pattern, b left in.
+- 04.4 (derive) with sympy: the X-Y-Z matrix ``R_xyz`` (computed, not typed: it must still hold
+  b) and which combination of the outer angles survives when it locks at b = ±90°; catches the
+  product reversed, the two swapped, the Z-Y-X pattern, b left in, a constant added.
 """
 
 from __future__ import annotations
@@ -257,17 +258,40 @@ def _same_up_to_sign(x, y) -> bool:
     return sp.simplify(x - y) == 0 or sp.simplify(x + y) == 0
 
 
+def _check_sequence_matrix(value) -> None:
+    """The student's ``R_xyz`` must be ``Rx(a) Ry(b) Rz(c)``, computed with the symbols a, b, c."""
+    from slamcourse import symbolic as sym
+
+    from ._symbolic import derived_from, sympy_answer, vanishes
+
+    R = sympy_answer(value, (_A, _B, _C), "R_xyz")
+    if R.shape != (3, 3):
+        raise NotYetRight(f"R_xyz should be a 3 x 3 matrix, got shape {R.shape}",
+                          "R_xyz = sym.rotx(a) * sym.roty(b) * sym.rotz(c)")
+    derived_from(R, (_B,), "R_xyz", "R_xyz = sym.rotx(a) * sym.roty(b) * sym.rotz(c), with b "
+                 "still a symbol")
+    if vanishes(R - sym.rotx(_A) * sym.roty(_B) * sym.rotz(_C), (_A, _B, _C)):
+        return
+    if vanishes(R - sym.rotz(_C) * sym.roty(_B) * sym.rotx(_A), (_A, _B, _C)):
+        raise NotYetRight("R_xyz is Rz(c) Ry(b) Rx(a), the product in the reversed order",
+                          "the X-Y-Z sequence is R = Rx(a) Ry(b) Rz(c)", "reversed order")
+    raise NotYetRight("R_xyz is not Rx(a) Ry(b) Rz(c)",
+                      "R_xyz = sym.rotx(a) * sym.roty(b) * sym.rotz(c)")
+
+
 @exercise("04.4", kind="derive",
-          todo="set up and down to the surviving combinations of a and c, run the check again",
+          todo="build R_xyz with sympy and set up and down to the surviving combinations of a "
+               "and c, run the check again",
           verified="Rx(a) Ry(b) Rz(c) depends only on a + c at b = +90° and only on a - c at "
                    "b = -90°: every sequence locks",
-          hint="sp.trigsimp(R.subs(b, sp.pi / 2)) shows sin and cos of one combination")
+          hint="sp.trigsimp(R_xyz.subs(b, sp.pi / 2)) shows sin and cos of one combination")
 def _check_locked_combinations(answer):
     _not_attempted_if_placeholder(answer)
-    if not (isinstance(answer, tuple | list) and len(answer) == 2):
-        raise NotYetRight(f"expected the pair (up, down), got {fmt(answer)}",
-                          "check('04.4', (up, down))")
-    up, down = _as_combination(answer[0], "+pi/2"), _as_combination(answer[1], "-pi/2")
+    if not (isinstance(answer, tuple | list) and len(answer) == 3):
+        raise NotYetRight(f"expected the triple (R_xyz, up, down), got {fmt(answer)}",
+                          "check('04.4', (R_xyz, up, down))")
+    _check_sequence_matrix(answer[0])
+    up, down = _as_combination(answer[1], "+pi/2"), _as_combination(answer[2], "-pi/2")
     right_up, right_down = LOCKED_COMBINATIONS
     if _same_up_to_sign(up, right_up) and _same_up_to_sign(down, right_down):
         return
