@@ -54,7 +54,7 @@ def _locked_matrix(combination, sign):
 
 
 #: (where, R, the expected (yaw, pitch, roll)) of 04.1: generic rotations, the two locks with
-#: yaw - roll = -0.3 and yaw + roll = 1.1, and 1e-8 rad before the lock.
+#: yaw - roll = -0.3 and yaw + roll = 1.1, and 1e-8 rad from the +90° lock, 1e-7 from -90°.
 EXTRACTION_CASES = (
     ("for (yaw, pitch, roll) = (0.3, -0.2, 1.1)", sc.euler_zyx_to_matrix(0.3, -0.2, 1.1),
      (0.3, -0.2, 1.1)),
@@ -68,6 +68,8 @@ EXTRACTION_CASES = (
      (1.1, -np.pi / 2, 0.0)),
     ("1e-8 rad before the lock, (yaw, pitch, roll) = (0.3, pi/2 - 1e-8, -0.2)",
      sc.euler_zyx_to_matrix(0.3, np.pi / 2 - 1e-8, -0.2), (0.3, np.pi / 2 - 1e-8, -0.2)),
+    ("1e-7 rad from the lock at -90°, (yaw, pitch, roll) = (-2.5, -pi/2 + 1e-7, 1.3)",
+     sc.euler_zyx_to_matrix(-2.5, -np.pi / 2 + 1e-7, 1.3), (-2.5, -np.pi / 2 + 1e-7, 1.3)),
 )
 
 #: Angles must agree to this (radians, modulo 2 pi): the atan2 forms give about 1e-16.
@@ -121,8 +123,9 @@ def _diagnose_extraction(got, expected, R, where) -> None:
 
 @exercise("04.1", kind="implement",
           todo="write the body of euler_from_matrix(R) and run the check again",
-          verified="euler_from_matrix reads (yaw, pitch, roll) with atan2, also 1e-8 rad before "
-                   "the lock, and at pitch = ±90° sets roll = 0 and keeps yaw ∓ roll in yaw",
+          verified="euler_from_matrix reads (yaw, pitch, roll) with atan2, also 1e-8 and 1e-7 "
+                   "rad from the locks, and at pitch = ±90° sets roll = 0 and keeps yaw ∓ roll "
+                   "in yaw",
           hint="pitch = atan2(-R31, hypot(R11, R21)), yaw = atan2(R21, R11), "
                "roll = atan2(R32, R33); at the lock roll = 0, yaw = atan2(-R12, R22)",
           forbidden=("slamcourse.matrix_to_euler_zyx", "slamcourse.matrix_to_quat",
