@@ -327,7 +327,8 @@ def _check_shepperd(answer):
             raise NotYetRight(f"{where}: your quaternion contains NaN or inf: "
                               f"{fmt(np.asarray(got, dtype=float))}, a division by a q_i that "
                               "is 0 here",
-                              "divide only by the largest of the four: it is at least 1/2",
+                              "divide only by 4 q_i of the largest 4 q_i^2: |q_i| is then at "
+                              "least 1/2",
                               "division by zero")
 
 
