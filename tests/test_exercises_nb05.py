@@ -154,6 +154,16 @@ def test_rotate_failing_only_at_pi_names_the_case():
     assert "for the angle pi about [1, 1, 0]" in wrong("05.3", breaks_at_pi)
 
 
+def test_matrices_refuse_the_symbolic_library_matrices():
+    from slamcourse import symbolic as sym
+
+    def quat_matrices(q):
+        return (np.array(sym.quat_left_matrix(q), dtype=float),
+                np.array(sym.quat_right_matrix(q), dtype=float))
+
+    assert run_check("05.2", quat_matrices).mistake == "library shortcut"
+
+
 def test_product_and_rotation_refuse_library_shortcuts():
     assert run_check("05.1", lambda qa, qb: sc.quat_multiply(qa, qb)).mistake == "library shortcut"
     assert run_check("05.3", lambda a, t, p: sc.quat_rotate(sc.axis_angle_to_quat(a, t), p)

@@ -155,6 +155,7 @@ _MATRIX_CASES = (
     todo="write quat_matrices(q) returning the 4x4 matrices (q_plus, q_oplus)",
     verified="q_plus p = q p and q_oplus p = p q: q_a q_b = q_a^+ q_b = q_b^⊕ q_a",
     hint="q^+ = [[s, -v^T], [v, s I + hat(v)]], q^⊕ = [[s, -v^T], [v, s I - hat(v)]]",
+    forbidden=("slamcourse.symbolic.quat_left_matrix", "slamcourse.symbolic.quat_right_matrix"),
 )
 def _check_quat_matrices(answer):
     f = student_function(answer, "quat_matrices")
