@@ -118,8 +118,9 @@ def test_transforms_one_pose_only_and_library():
 # --- 06.1 solve with Cholesky -----------------------------------------------------------------
 
 
-def test_cholesky_right_answer_with_cho_solve():
-    assert_correct("06.1", lambda A, b: cho_solve(cho_factor(A), b))
+def test_cholesky_with_cho_solve_is_a_library_shortcut():
+    line = run_check("06.1", lambda A, b: cho_solve(cho_factor(A), b))
+    assert line.mistake == "library shortcut", line
 
 
 def test_cholesky_forward_substitution_only():
@@ -164,7 +165,8 @@ def test_cholesky_lu_does_not_refuse_the_indefinite_matrix():
 def test_cholesky_error_swallowed():
     def solve_cholesky(A, b):
         try:
-            return cho_solve(cho_factor(A), b)
+            L = np.linalg.cholesky(A)
+            return solve_triangular(L.T, solve_triangular(L, b, lower=True))
         except np.linalg.LinAlgError:
             return np.zeros_like(b)
 

@@ -209,8 +209,10 @@ def _refuses(fn, A, b):
           verified="solve_cholesky solves A x = b for 1 x 1 up to 50 x 50 symmetric positive "
                    "definite A (also with condition number 1e6) and raises LinAlgError for an "
                    "indefinite matrix",
-          hint="c = scipy.linalg.cho_factor(A); x = scipy.linalg.cho_solve(c, b); or "
-               "L = np.linalg.cholesky(A) and two solve_triangular calls")
+          hint="L = np.linalg.cholesky(A), then y = solve_triangular(L, b, lower=True) and "
+               "x = solve_triangular(L.T, y)",
+          forbidden=("scipy.linalg.cho_solve", "scipy.linalg.cho_factor",
+                     "scipy.linalg.cho_solve_banded"))
 def _check_solve_cholesky(answer):
     fn = student_function(answer, "solve_cholesky")
     for A, b in _cholesky_cases():
