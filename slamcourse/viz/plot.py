@@ -17,6 +17,7 @@ import numpy as np
 
 from .._validation import as_array, check_positive
 from ..rotation import rotx, roty, rotz
+from ..rotvec import matrix_to_rotvec
 
 #: Colours of a frame's x, y and z axes.
 AXIS_COLORS = ("red", "green", "blue")
@@ -466,8 +467,6 @@ def step_angles(R):
     ndarray, shape (n - 1,)
         The rotation angle of each step, in [0, pi].
     """
-    from .rotvec import matrix_to_rotvec
-
     R = as_array(R, "R", (3, 3))
     if R.ndim != 3 or len(R) < 2:
         raise ValueError(f"R: expected a path of at least 2 rotations, shape (n, 3, 3), got "
