@@ -6,7 +6,8 @@ registering its parser and a ``func(args) -> exit code``:
 - ``build`` (:mod:`slamcourse.build`): the student notebooks from the solutions, all executed;
 - ``convert`` (:mod:`slamcourse.convert`): one rotation in any form, printed in every other form;
 - ``start`` (:mod:`slamcourse.start`): copy the student notebooks into a work folder;
-- ``site`` (:mod:`slamcourse.site`): the course as static HTML pages.
+- ``site`` (:mod:`slamcourse.site`): the course as static HTML pages;
+- ``grade`` (:mod:`slamcourse.course.grade`): grade a class's notebooks with the course's checks.
 """
 
 from __future__ import annotations
@@ -30,6 +31,12 @@ def make_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:
         importlib.import_module(f"{__package__}.{name}").add_command(sub)
+    from .course import grade
+
+    grade_parser = sub.add_parser("grade", help="grade a class's notebooks with the course's "
+                                  "checks: grades.csv, summary.csv, report.html")
+    grade.add_arguments(grade_parser)
+    grade_parser.set_defaults(func=grade.run)
     return parser
 
 

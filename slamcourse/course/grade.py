@@ -1,0 +1,171 @@
+"""``python -m slamcourse grade PATH...``: grade a class's notebooks with the course's checks.
+
+Each notebook found under the PATHs runs top to bottom in a fresh kernel, in a temporary copy
+of its folder (:mod:`slamcourse.course.grade_notebook`); the grade of each exercise comes from
+the course's own checks, run in that kernel on the answers the notebook defines
+(:mod:`slamcourse.course.grade_kernel`), never from what the notebook prints. It writes, in
+``--out`` (default ``./grades``):
+
+- ``grades.csv``: ``submission,notebook,exercise,status,mistake,detail``, one row per exercise;
+- ``summary.csv``: per submission and notebook, the exercises correct out of the total;
+- ``report.html``: per exercise a bar of the class's statuses and its most frequent mistakes,
+  then a table per student (:mod:`slamcourse.course.grade_report`).
+
+The submission of a notebook is, for a folder PATH, the first path component below it (the
+notebook's name without ``.ipynb`` for a notebook right in PATH), for a file PATH the name of
+the file's folder. Folders named ``solutions`` and hidden folders (``.ipynb_checkpoints``,
+``.git``) are skipped, and so are symbolic links.
+
+Exit status: 0 when every notebook was graded (whatever the students scored), 1 if the grader
+could not run some notebook (its rows say why), 2 on a usage error.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+from .grade_notebook import Grade, Job, Result, grade_notebook, load_course
+from .grade_report import write_outputs
+
+SKIPPED_FOLDERS = ("solutions",)
+DEFAULT_TIMEOUT = 120.0
+
+
+class UsageError(Exception):
+    """A PATH that does not exist, or nothing to grade."""
+
+
+def _skipped(name: str) -> bool:
+    return name.startswith(".") or name in SKIPPED_FOLDERS
+
+
+def _notebooks_below(folder: Path) -> list[Path]:
+    """Every ``*.ipynb`` below ``folder``, without skipped folders and symbolic links."""
+    found = []
+    for top, folders, files in os.walk(folder):
+        folders[:] = sorted(f for f in folders if not _skipped(f))
+        found += [Path(top, f) for f in sorted(files)
+                  if f.endswith(".ipynb") and not Path(top, f).is_symlink()]
+    return found
+
+
+def find_jobs(paths: list[str], timeout: float) -> list[Job]:
+    """The notebooks to grade under ``paths``, each with its submission and notebook name.
+
+    Raises
+    ------
+    UsageError
+        If a path does not exist or no notebook is found.
+    """
+    jobs, seen = [], set()
+    for given in paths:
+        path = Path(given)
+        if path.is_file():
+            named = [(path, path.resolve().parent.name, path.name)]
+        elif path.is_dir():
+            named = []
+            for notebook in _notebooks_below(path):
+                parts = notebook.relative_to(path).parts
+                submission = parts[0] if len(parts) > 1 else notebook.stem
+                named.append((notebook, submission, "/".join(parts[1:]) or notebook.name))
+        else:
+            raise UsageError(f"no such file or folder: {given}")
+        for notebook, submission, name in named:
+            if notebook.resolve() not in seen:
+                seen.add(notebook.resolve())
+                jobs.append(Job(str(notebook), submission, name, timeout))
+    if not jobs:
+        raise UsageError(f"no notebooks (*.ipynb) found in {' '.join(paths)}")
+    return jobs
+
+
+class Progress:
+    """A progress bar on a terminal, else one line per graded notebook."""
+
+    WIDTH = 30
+
+    def __init__(self, total: int, stream=None):
+        self.total, self.done, self.began = total, 0, time.monotonic()
+        self.stream = stream or sys.stderr
+        self.bar = self.stream.isatty()
+
+    def step(self, result: Result) -> None:
+        """Count ``result`` as graded and show it."""
+        self.done += 1
+        job = result.job
+        if not self.bar:
+            correct = sum(g.status == "correct" for g in result.grades)
+            said = result.note or f"{correct} of {len(result.grades)} correct"
+            print(f"[{self.done}/{self.total}] {job.submission} {job.notebook}: {said}",
+                  file=self.stream, flush=True)
+            return
+        elapsed = time.monotonic() - self.began
+        left = elapsed / self.done * (self.total - self.done)
+        filled = round(self.WIDTH * self.done / self.total)
+        print(f"\r[{'#' * filled}{'.' * (self.WIDTH - filled)}] {self.done}/{self.total} "
+              f"notebooks, {elapsed:.0f} s, about {left:.0f} s left ",
+              end="\n" if self.done == self.total else "", file=self.stream, flush=True)
+
+
+def _failed(job: Job, error: BaseException) -> Result:
+    """The result of a notebook whose grading process itself failed."""
+    detail = f"the grader could not grade it: {type(error).__name__}: {error}"
+    return Result(job, [Grade(job.submission, job.notebook, "", "error", "", detail)],
+                  failed=True)
+
+
+def grade_all(jobs: list[Job], n_jobs: int, progress: Progress | None = None) -> list[Result]:
+    """Grade every job with ``n_jobs`` kernels at once; results in the order of ``jobs``."""
+    course = load_course()
+    results: dict[int, Result] = {}
+    with ProcessPoolExecutor(max_workers=n_jobs) as pool:
+        futures = {pool.submit(grade_notebook, job, course): number
+                   for number, job in enumerate(jobs)}
+        for future in as_completed(futures):
+            number = futures[future]
+            try:
+                results[number] = future.result()
+            except Exception as exc:  # noqa: BLE001 (one broken notebook must not stop the run)
+                results[number] = _failed(jobs[number], exc)
+            if progress:
+                progress.step(results[number])
+    return [results[number] for number in range(len(jobs))]
+
+
+def add_arguments(parser) -> None:
+    """The arguments of ``grade`` on an ``argparse`` parser."""
+    parser.add_argument("paths", nargs="+", metavar="PATH",
+                        help="notebooks, or folders searched for *.ipynb (one folder below a "
+                             "folder PATH per student)")
+    parser.add_argument("--out", default="grades",
+                        help="folder for grades.csv, summary.csv, report.html (default: grades)")
+    parser.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT,
+                        help=f"seconds each notebook may run (default: {DEFAULT_TIMEOUT:g})")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                        help="kernels run at once (default: the number of cores)")
+
+
+def run(args) -> int:
+    """Grade, write the outputs, print where they are; return the exit status."""
+    try:
+        if args.timeout <= 0 or args.jobs < 1:
+            raise UsageError(f"--timeout must be > 0 and --jobs >= 1, got --timeout "
+                             f"{args.timeout:g} --jobs {args.jobs}")
+        jobs = find_jobs(args.paths, args.timeout)
+    except UsageError as exc:
+        print(f"slamcourse grade: {exc}", file=sys.stderr)
+        return 2
+    results = grade_all(jobs, args.jobs, Progress(len(jobs)))
+    out = Path(args.out)
+    write_outputs(out, results)
+    graded = sum(bool(r.grades) for r in results)
+    correct = sum(g.status == "correct" for r in results for g in r.grades)
+    total = sum(len(r.grades) for r in results)
+    print(f"{len(jobs)} notebooks of {len({j.submission for j in jobs})} submissions "
+          f"({graded} with exercises): {correct} of {total} exercises correct. "
+          f"Wrote {out / 'grades.csv'}, {out / 'summary.csv'}, {out / 'report.html'}")
+    return 1 if any(r.failed for r in results) else 0

@@ -1,0 +1,165 @@
+"""The grader's side inside a student's kernel: pin the checks first, grade answers later.
+
+``python -m slamcourse grade`` runs a student notebook with cells of its own added (in memory):
+
+- a first cell calls :func:`start` before any of the student's code runs. It imports the course's
+  checks (``slamcourse.exercises``) from the grader's private copy of the package, never from
+  the student's folder, and keeps a reference to every object the checks rely on: the
+  attributes of the ``slamcourse`` modules (functions with their code, defaults and closures,
+  the classes of the course with their methods, dict entries such as the registry of checks)
+  and of ``builtins``, ``copy``, ``json``, ``math``, ``numpy``, ``numpy.linalg`` and ``sympy``.
+- after each cell with a ``check("NN.k", answer)`` call (and at the end for an exercise without
+  one), a cell calls :func:`grade`. It first compares that state with the pinned one: an object
+  replaced since the start (``check`` redefined, ``slamcourse.exercises`` or ``numpy.allclose``
+  patched, a module swapped in ``sys.modules``) makes the exercise ``tampered``. Otherwise it
+  evaluates the answer expression in the notebook's namespace and runs the pinned check on it.
+  The result goes back as one line, ``MARKER`` followed by JSON, written to the kernel's own
+  output stream (also when the notebook redirected ``sys.stdout``).
+
+This closes the obvious ways of faking a grade; it is no sandbox: code that sets out to defeat
+it runs in the same process and can (see the README's "For teachers").
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import sys
+import types
+
+#: Modules whose attributes the checks rely on, besides the ``slamcourse`` modules.
+WATCHED_MODULES = ("builtins", "copy", "json", "math", "numpy", "numpy.linalg", "sympy")
+#: Names rebound by the kernel itself while it runs (ipykernel sets ``input`` for each cell).
+KERNEL_REBOUND = ("builtins.input",)
+#: How deep :func:`_state` follows attributes: module -> registry -> exercise -> its check.
+DEPTH = 3
+_NOT_DEFINED = object()
+
+_pinned: dict[str, object] = {}
+_setup: dict[str, object] = {}
+
+
+def _watched(name: str) -> bool:
+    return name != __name__ and (name in WATCHED_MODULES or name == "slamcourse"
+                                 or name.startswith("slamcourse."))
+
+
+def _parts(name: str, obj, depth: int):
+    """``(name, object)`` for ``obj`` and, up to ``depth`` levels, what it is made of."""
+    yield name, obj
+    if depth == 0:
+        return
+    if isinstance(obj, types.FunctionType):
+        yield f"{name}.__code__", obj.__code__
+        yield f"{name}.__defaults__", obj.__defaults__
+        yield f"{name}.__kwdefaults__", obj.__kwdefaults__
+        for number, cell in enumerate(obj.__closure__ or ()):
+            try:
+                contents = cell.cell_contents
+            except ValueError:  # an empty cell
+                continue
+            yield from _parts(f"{name}.<closure {number}>", contents, depth - 1)
+        return
+    if isinstance(obj, type):
+        attributes = vars(obj) if obj.__module__.startswith("slamcourse") else {}
+    elif isinstance(obj, dict):
+        attributes = obj
+    elif dataclasses.is_dataclass(obj):
+        attributes = vars(obj)
+    else:
+        return
+    for key, value in list(attributes.items()):
+        yield from _parts(f"{name}[{key!r}]", value, depth - 1)
+
+
+def _state() -> dict[str, object]:
+    """Every object the checks rely on, by a name saying where it was found."""
+    state = {}
+    for module_name, module in sorted(sys.modules.items()):
+        if not _watched(module_name) or module is None:
+            continue
+        state[f"sys.modules[{module_name!r}]"] = module
+        for attribute, value in list(vars(module).items()):
+            if (attribute.startswith("__") and attribute != "__import__"
+                    or f"{module_name}.{attribute}" in KERNEL_REBOUND):
+                continue
+            state.update(_parts(f"{module_name}.{attribute}", value, DEPTH))
+    return state
+
+
+def start(package_dir: str) -> None:
+    """Import the checks (with ``sys.path`` as the caller set it) and pin them.
+
+    A ``slamcourse`` module that came from anywhere but ``package_dir`` (the grader's copy of
+    the package) is noted: :func:`tampering` reports it for every exercise.
+    """
+    import builtins
+    import copy  # noqa: F401 (pinned: the checks copy the student's inputs)
+    import math  # noqa: F401
+
+    import numpy.linalg  # noqa: F401
+    from IPython import get_ipython
+
+    import slamcourse.exercises
+
+    slamcourse.exercises.load_all()
+    problems = [f"{name} was imported from {module.__file__}, not from the course"
+                for name, module in sys.modules.items()
+                if name.startswith("slamcourse") and getattr(module, "__file__", None)
+                and not module.__file__.startswith(package_dir)]
+    _setup.update(stdout=sys.stdout, namespace=get_ipython().user_ns, problems=problems,
+                  check=slamcourse.exercises.check,
+                  run_check=slamcourse.exercises._framework.run_check,
+                  eval=builtins.eval, repr=builtins.repr)
+    _pinned.update(_state())
+
+
+def tampering() -> list[str]:
+    """What the notebook changed of what the checks rely on, since :func:`start`."""
+    if not _pinned:
+        return ["the grader's first cell did not run"]
+    problems = list(_setup["problems"])
+    user_check = _setup["namespace"].get("check", _NOT_DEFINED)
+    if user_check is not _NOT_DEFINED and user_check is not _setup["check"]:
+        problems.append("the notebook's `check` is not slamcourse.exercises.check: "
+                        "it was redefined")
+    now = _state()
+    changed = [name for name, obj in _pinned.items() if now.get(name, _NOT_DEFINED) is not obj]
+    if changed:
+        shown = ", ".join(changed[:3]) + (f" and {len(changed) - 3} more" if len(changed) > 3
+                                          else "")
+        problems.append(f"the notebook replaced {shown}")
+    return problems
+
+
+def evaluate(exercise_id: str, expression: str) -> dict:
+    """The pinned check's verdict on ``expression`` evaluated in the notebook's namespace."""
+    try:
+        answer = _setup["eval"](expression, _setup["namespace"])
+    except Exception as exc:  # noqa: BLE001 (an undefined answer is the student's error)
+        text = " ".join(str(exc).split())
+        return {"status": "error", "mistake": None,
+                "detail": f"`{expression}` could not be evaluated: {type(exc).__name__}: {text}"}
+    feedback = _setup["run_check"](exercise_id, answer)
+    return {"status": feedback.status, "mistake": feedback.mistake, "detail": str(feedback)}
+
+
+def grade(marker: str, items: list[tuple[str, str, str | None]]) -> None:
+    """Grade each ``(exercise_id, expression, other)`` and print ``marker`` + JSON results.
+
+    ``expression`` is what the course's check cell passes; ``other``, if not ``None``, is what
+    the notebook's own check cell passes instead, graded too, for the teacher to see.
+    """
+    problems = tampering()
+    results = []
+    for exercise_id, expression, other in items:
+        if problems:
+            result = {"status": "tampered", "mistake": None, "detail": "; ".join(problems)}
+        else:
+            result = evaluate(exercise_id, expression)
+            if other is not None:
+                result["other"] = evaluate(exercise_id, other)
+        results.append({"exercise": exercise_id, **result})
+    stream = _setup.get("stdout", sys.stdout)
+    stream.write(marker + json.dumps(results) + "\n")
+    stream.flush()
