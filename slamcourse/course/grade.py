@@ -50,7 +50,7 @@ def _notebooks_below(folder: Path) -> list[Path]:
         folders[:] = sorted(f for f in folders if not _skipped(f))
         found += [Path(top, f) for f in sorted(files)
                   if f.endswith(".ipynb") and not Path(top, f).is_symlink()]
-    return found
+    return sorted(found)
 
 
 def find_jobs(paths: list[str], timeout: float) -> list[Job]:

@@ -2,7 +2,8 @@
 
 ``python -m slamcourse grade`` runs a student notebook with cells of its own added (in memory):
 
-- a first cell calls :func:`start` before any of the student's code runs. It imports the course's
+- a first cell calls :func:`start` before any of the student's code runs. It limits the
+  output a cell sends (the grader keeps none), and imports the course's
   checks (``slamcourse.exercises``) from the grader's private copy of the package, never from
   the student's folder, and keeps a reference to every object the checks rely on: the
   attributes of the ``slamcourse`` modules (functions with their code, defaults and closures,
@@ -13,8 +14,9 @@
   replaced since the start (``check`` redefined, ``slamcourse.exercises`` or ``numpy.allclose``
   patched, a module swapped in ``sys.modules``) makes the exercise ``tampered``. Otherwise it
   evaluates the answer expression in the notebook's namespace and runs the pinned check on it.
-  The result goes back as one line, ``MARKER`` followed by JSON, written to the kernel's own
-  output stream (also when the notebook redirected ``sys.stdout``).
+  The results go back as JSON, through :func:`result`, which the grader asks for with the
+  cell's execute request (a user expression, answered on the shell channel): what the notebook
+  prints plays no part.
 
 This closes the obvious ways of faking a grade; it is no sandbox: code that sets out to defeat
 it runs in the same process and can (see the README's "For teachers").
@@ -33,6 +35,10 @@ WATCHED_MODULES = ("builtins", "copy", "json", "math", "numpy", "numpy.linalg", 
 KERNEL_REBOUND = ("builtins.input",)
 #: How deep :func:`_state` follows attributes: module -> registry -> exercise -> its check.
 DEPTH = 3
+#: Characters of stream output a cell keeps, and of one displayed value: the grader needs no
+#: output, and a cell printing gigabytes must not make the kernel send them.
+OUTPUT_LIMIT = 2_000_000
+CUT = "\n[output cut by the grader]\n"
 _NOT_DEFINED = object()
 
 _pinned: dict[str, object] = {}
@@ -87,6 +93,38 @@ def _state() -> dict[str, object]:
     return state
 
 
+def _size(data: dict) -> int:
+    return sum(len(v) if isinstance(v, (str, bytes)) else len(str(v)) for v in data.values())
+
+
+def _limit_outputs(shell) -> None:
+    """Cut each cell's stream output after :data:`OUTPUT_LIMIT` characters, and replace a
+    displayed value (or a cell's result) larger than that by a short note.
+
+    Streams are cut where ipykernel's ``OutStream`` hands its buffer over to be sent (IPython
+    wraps each cell's ``write`` for its history, so ``write`` itself is not the place).
+    """
+    stream_class = type(sys.stdout)
+    flush_buffers = stream_class._flush_buffers
+    sent: dict[tuple, int] = {}
+
+    def limited(stream):
+        for parent, data in flush_buffers(stream):
+            key = (stream.name, parent.get("msg_id"))  # one count per stream and cell
+            room = OUTPUT_LIMIT - sent.get(key, 0)
+            sent[key] = sent.get(key, 0) + len(data)
+            yield parent, data if len(data) <= room else data[:max(room, 0)] + CUT * (room > 0)
+
+    stream_class._flush_buffers = limited
+    publish, result = shell.display_pub.publish, shell.displayhook.write_format_data
+
+    def small(data):
+        return data if _size(data) <= OUTPUT_LIMIT else {"text/plain": CUT.strip()}
+
+    shell.display_pub.publish = lambda data, *a, **k: publish(small(data), *a, **k)
+    shell.displayhook.write_format_data = lambda data, *a, **k: result(small(data), *a, **k)
+
+
 def start(package_dir: str) -> None:
     """Import the checks (with ``sys.path`` as the caller set it) and pin them.
 
@@ -107,7 +145,8 @@ def start(package_dir: str) -> None:
                 for name, module in sys.modules.items()
                 if name.startswith("slamcourse") and getattr(module, "__file__", None)
                 and not module.__file__.startswith(package_dir)]
-    _setup.update(stdout=sys.stdout, namespace=get_ipython().user_ns, problems=problems,
+    _limit_outputs(get_ipython())
+    _setup.update(dumps=json.dumps, namespace=get_ipython().user_ns, problems=problems,
                   check=slamcourse.exercises.check,
                   run_check=slamcourse.exercises._framework.run_check,
                   eval=builtins.eval, repr=builtins.repr)
@@ -124,7 +163,11 @@ def tampering() -> list[str]:
         problems.append("the notebook's `check` is not slamcourse.exercises.check: "
                         "it was redefined")
     now = _state()
-    changed = [name for name, obj in _pinned.items() if now.get(name, _NOT_DEFINED) is not obj]
+    changed = []
+    for name, obj in _pinned.items():  # parents come before their parts: report the parent
+        if now.get(name, _NOT_DEFINED) is not obj and not any(
+                name.startswith(parent) and name[len(parent)] in ".[" for parent in changed):
+            changed.append(name)
     if changed:
         shown = ", ".join(changed[:3]) + (f" and {len(changed) - 3} more" if len(changed) > 3
                                           else "")
@@ -144,8 +187,8 @@ def evaluate(exercise_id: str, expression: str) -> dict:
     return {"status": feedback.status, "mistake": feedback.mistake, "detail": str(feedback)}
 
 
-def grade(marker: str, items: list[tuple[str, str, str | None]]) -> None:
-    """Grade each ``(exercise_id, expression, other)`` and print ``marker`` + JSON results.
+def grade(items: list[tuple[str, str, str | None]]) -> None:
+    """Grade each ``(exercise_id, expression, other)``; :func:`result` gives the results.
 
     ``expression`` is what the course's check cell passes; ``other``, if not ``None``, is what
     the notebook's own check cell passes instead, graded too, for the teacher to see.
@@ -160,6 +203,9 @@ def grade(marker: str, items: list[tuple[str, str, str | None]]) -> None:
             if other is not None:
                 result["other"] = evaluate(exercise_id, other)
         results.append({"exercise": exercise_id, **result})
-    stream = _setup.get("stdout", sys.stdout)
-    stream.write(marker + json.dumps(results) + "\n")
-    stream.flush()
+    _setup["results"] = _setup["dumps"](results)
+
+
+def result() -> str:
+    """The JSON of the last :func:`grade`'s results (the grader asks for it with each cell)."""
+    return _setup.pop("results")

@@ -14,7 +14,6 @@ import hashlib
 import json
 import os
 import re
-import secrets
 import shutil
 import subprocess
 import tempfile
@@ -70,7 +69,7 @@ class Course:
 
 @dataclass
 class Result:
-    """The grades of one notebook; ``note`` says why there are none, if there are none;
+    """The grades of one notebook; ``note`` says why there are none or why it is unreadable;
     ``failed`` is true if the grader itself could not run it (a kernel that did not start)."""
 
     job: Job
@@ -222,8 +221,19 @@ def kernel_environment(home: Path, tmp: Path, package_parent: Path) -> dict[str,
 
 # --- the grader's cells ---------------------------------------------------------------------
 
+#: The user expression each grader cell's execute request carries: the JSON of its results,
+#: which comes back in the execute reply on the shell channel (never dropped, unlike outputs).
+RESULT_EXPRESSION = "__import__('sys').modules['slamcourse.course.grade_kernel'].result()"
+#: The grader's memory for outputs is bounded: the kernel cuts large outputs (see
+#: :mod:`~slamcourse.course.grade_kernel`), and, should a notebook undo that, the grader queues
+#: at most IOPUB_QUEUE messages (beyond, the kernel drops output) and drops a message over
+#: MAX_MESSAGE bytes (with the connection for outputs: each later cell then waits nbclient's
+#: ``iopub_timeout``). No grade depends on outputs, only on results of the shell channel.
+IOPUB_QUEUE = 32
+MAX_MESSAGE = 64 * 2**20
 
-def start_cell(package_parent: Path, marker: str) -> str:
+
+def start_cell(package_parent: Path) -> str:
     """The first cell: import and pin the checks with the student's folder out of ``sys.path``,
     so that a ``slamcourse`` folder next to the notebook cannot stand in for the course."""
     return (
@@ -236,16 +246,15 @@ def start_cell(package_parent: Path, marker: str) -> str:
         f"        grade_kernel.start({str(package_parent)!r})\n"
         "    finally:\n"
         "        sys.path[:] = saved\n"
-        f"    grade_kernel.grade({marker!r}, [])\n"
+        "    grade_kernel.grade([])\n"
         "_grader_start()\n"
         "del _grader_start\n"
     )
 
 
-def grade_cell(marker: str, items: list[tuple[str, str, str | None]]) -> str:
+def grade_cell(items: list[tuple[str, str, str | None]]) -> str:
     """A cell that grades ``items`` with the checks pinned by the first cell."""
-    return (f"__import__('sys').modules['slamcourse.course.grade_kernel'].grade("
-            f"{marker!r}, {items!r})\n")
+    return f"__import__('sys').modules['slamcourse.course.grade_kernel'].grade({items!r})\n"
 
 
 # --- running it -----------------------------------------------------------------------------
@@ -253,65 +262,76 @@ def grade_cell(marker: str, items: list[tuple[str, str, str | None]]) -> str:
 
 def _client_class():
     """A :class:`nbclient.NotebookClient` that keeps no output, only what the grader needs."""
+    import zmq.asyncio
+    from jupyter_client.asynchronous import AsyncKernelClient
     from nbclient import NotebookClient
 
-    class GradingClient(NotebookClient):
-        """Runs the cells; of the outputs it keeps the grader's result lines (in grader cells),
-        the ids the other cells print as ``Exercise NN.k: correct``, and each cell's error."""
+    class BoundedClient(AsyncKernelClient):
+        """A kernel client whose sockets queue at most :data:`IOPUB_QUEUE` messages of at most
+        :data:`MAX_MESSAGE` bytes."""
 
-        def __init__(self, nb, marker: str, grader_cells: set[int], **kwargs):
+        def _context_default(self):
+            self._created_context = True
+            context = zmq.asyncio.Context()
+            context.setsockopt(zmq.RCVHWM, IOPUB_QUEUE)
+            context.setsockopt(zmq.MAXMSGSIZE, MAX_MESSAGE)
+            return context
+
+    class GradingClient(NotebookClient):
+        """Runs the cells, asks each grader cell for its results, and of the outputs keeps
+        only the ids other cells print as ``Exercise NN.k: correct`` and each cell's error."""
+
+        def __init__(self, nb, grader_cells: set[int], **kwargs):
             super().__init__(nb, **kwargs)
-            self.marker, self.grader_cells = marker, grader_cells
-            self.results: dict[int, list[str]] = {}
+            self.grader_cells = grader_cells
+            self.results: dict[int, list[dict]] = {}
             self.claims: set[str] = set()
             self.errors: dict[int, str] = {}
             self.running: int | None = None
-            self._pending: dict[int, str] = {}
-            self.on_cell_start = self._started
+            self._tails: dict[int, str] = {}
+            self.on_cell_execute, self.on_cell_executed = self._executing, self._executed
 
-        def _started(self, cell, cell_index):
+        def create_kernel_manager(self):
+            km = super().create_kernel_manager()
+            km.client_factory = BoundedClient
+            return km
+
+        def _executing(self, cell, cell_index):
             self.running = cell_index
+            execute = self.kc.execute
+            if cell_index in self.grader_cells and not hasattr(execute, "grading"):
+                def with_result(code, **kwargs):
+                    if self.running in self.grader_cells:
+                        kwargs["user_expressions"] = {"result": RESULT_EXPRESSION}
+                    return execute(code, **kwargs)
+                with_result.grading = True
+                self.kc.execute = with_result
+
+        def _executed(self, cell, cell_index, execute_reply):
+            found = execute_reply["content"].get("user_expressions", {}).get("result", {})
+            if cell_index in self.grader_cells and found.get("status") == "ok":
+                self.results[cell_index] = json.loads(ast.literal_eval(
+                    found["data"]["text/plain"]))
 
         def output(self, outs, msg, display_id, cell_index):
             content, kind = msg["content"], msg["msg_type"]
             if kind == "error":
                 self.errors.setdefault(cell_index, f"{content.get('ename')}: "
                                        f"{' '.join(str(content.get('evalue')).split())[:300]}")
-                return None
-            if kind == "stream":
-                texts = [content.get("text", "")]
-            else:
-                data = content.get("data", {})
-                texts = [data.get(t, "") for t in ("text/plain", "text/markdown", "text/html")]
-            for text in texts:
-                if not isinstance(text, str):
-                    continue
-                if cell_index in self.grader_cells:
-                    self._result_lines(cell_index, text)
-                else:
-                    self._find_claims(cell_index, text, kind == "stream")
+            elif cell_index not in self.grader_cells:
+                if kind == "stream":
+                    joined = self._tails.pop(cell_index, "") + content.get("text", "")
+                    self._tails[cell_index] = joined[-CLAIM_TAIL:]
+                    self.claims.update(CLAIM.findall(joined))
+                for t in ("text/plain", "text/markdown", "text/html"):
+                    text = content.get("data", {}).get(t)
+                    self.claims.update(CLAIM.findall(text) if isinstance(text, str) else [])
             return None
-
-        def _result_lines(self, cell_index: int, text: str) -> None:
-            lines = (self._pending.pop(cell_index, "") + text).split("\n")
-            for line in lines[:-1]:
-                if line.startswith(self.marker):
-                    self.results.setdefault(cell_index, []).append(line[len(self.marker):])
-            tail = lines[-1]
-            if tail[:len(self.marker)] == self.marker[:len(tail)]:
-                self._pending[cell_index] = tail  # the start of a result line
-
-        def _find_claims(self, cell_index: int, text: str, stream: bool) -> None:
-            key = -1 - cell_index  # the stream tails of non-grader cells
-            joined = (self._pending.pop(key, "") if stream else "") + text
-            self.claims.update(CLAIM.findall(joined))
-            if stream:
-                self._pending[key] = joined[-CLAIM_TAIL:]
 
     return GradingClient
 
 
-def _run(nb, job: Job, folder: Path, package_parent: Path, marker: str, grader_cells: set[int]):
+def _run(nb, job: Job, folder: Path, package_parent: Path, grader_cells: set[int]):
     """Run ``nb`` in a fresh kernel in ``folder``; return the client and what stopped it."""
     from nbclient.exceptions import CellTimeoutError, DeadKernelError
 
@@ -319,10 +339,10 @@ def _run(nb, job: Job, folder: Path, package_parent: Path, marker: str, grader_c
     tmp = folder.parent / "tmp"
     tmp.mkdir()
     client = _client_class()(
-        nb, marker, grader_cells, kernel_name="python3", allow_errors=True,
+        nb, grader_cells, kernel_name="python3", allow_errors=True,
         record_timing=False, store_widget_state=False,
         startup_timeout=int(min(START_TIMEOUT, job.timeout)) + 1,
-        timeout_func=lambda cell: max(1.0, deadline - time.monotonic()),
+        timeout_func=lambda cell: max(0.01, deadline - time.monotonic()),
         resources={"metadata": {"path": str(folder)}})
     try:
         client.execute(env=kernel_environment(folder, tmp, package_parent),
@@ -338,7 +358,7 @@ def _run(nb, job: Job, folder: Path, package_parent: Path, marker: str, grader_c
     return client, None
 
 
-def _notebook_cells(nb, job: Job, plan_: Plan, package_parent: Path, marker: str):
+def _notebook_cells(nb, plan_: Plan, package_parent: Path):
     """The notebook to run: the grader's first cell, the student's code cells with a grader
     cell after each one that checks an exercise, and a last grader cell if needed.
 
@@ -348,17 +368,17 @@ def _notebook_cells(nb, job: Job, plan_: Plan, package_parent: Path, marker: str
     import nbformat
 
     code = [cell.source for cell in nb.cells if cell.cell_type == "code"]
-    cells = [start_cell(package_parent, marker)]
+    cells = [start_cell(package_parent)]
     origin, where = {0: None}, {}
     for number, source in enumerate(code, 1):
         origin[len(cells)] = number
         cells.append(source)
         for items in filter(None, [plan_.after.get(number - 1)]):
             where.update((item[0], len(cells)) for item in items)
-            cells.append(grade_cell(marker, items))
+            cells.append(grade_cell(items))
     if plan_.after.get(None):
         where.update((item[0], len(cells)) for item in plan_.after[None])
-        cells.append(grade_cell(marker, plan_.after[None]))
+        cells.append(grade_cell(plan_.after[None]))
     run = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(s) for s in cells])
     run.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
                                   "language": "python"}
@@ -373,8 +393,7 @@ def _stop_text(stop: str, client, origin: dict[int, int | None], timeout: float)
     if stop == "timeout":
         return f"the notebook did not finish within {timeout:g} s ({cell} was running)"
     if stop == "died":
-        return (f"the kernel died in {cell} (os._exit, a crash, or out of memory); "
-                f"the exercises graded before it keep their grade")
+        return f"the kernel died in {cell} (os._exit, a crash, or out of memory)"
     return f"the grader could not run the notebook: {stop.removeprefix('failed: ')}"
 
 
@@ -389,13 +408,13 @@ def _first_error(client, origin: dict[int, int | None], before: int) -> str:
 def _grades_from_run(job: Job, course: Course, plan_: Plan, exercises: list[str], client,
                      stop: str | None, origin, where) -> list[Grade]:
     """One grade per exercise from the result lines the grader cells printed."""
-    started = bool(client.results.get(0))
+    started = 0 in client.results
     expressions = {item[0]: item[1:] for items in plan_.after.values() for item in items}
     stop_status = "timeout" if stop == "timeout" else "error"
     grades = []
     for exercise_id in exercises:
         cell = where.get(exercise_id)
-        lines = client.results.get(cell, []) if cell is not None else []
+        results = client.results.get(cell)
         mistake, detail = "", ""
         if cell is None:
             status, detail = "not attempted", (f"no check(\"{exercise_id}\", ...) cell, and the "
@@ -404,20 +423,18 @@ def _grades_from_run(job: Job, course: Course, plan_: Plan, exercises: list[str]
             status = "error"
             detail = "the grader's first cell failed" + (f": {client.errors[0]}"
                                                          if 0 in client.errors else "")
-        elif len(lines) > 1:
-            status, detail = "tampered", ("the notebook printed the grader's result marker "
-                                          "itself")
-        elif not lines:
+        elif results is None:
             status = stop_status
             detail = (_stop_text(stop, client, origin, job.timeout) if stop else
                       f"the grader's cell raised {client.errors.get(cell, 'no result')}")
         else:
-            result = next(r for r in json.loads(lines[0]) if r["exercise"] == exercise_id)
+            result = next(r for r in results if r["exercise"] == exercise_id)
             status, mistake = result["status"], result.get("mistake") or ""
             detail = result["detail"]
             other = result.get("other")
             claimed = exercise_id in client.claims
-            if claimed and status != "correct" and not (other and other["status"] == "correct"):
+            if (claimed and status not in ("correct", "tampered")
+                    and not (other and other["status"] == "correct")):
                 status, mistake = "tampered", ""
                 detail = (f"the notebook printed \"Exercise {exercise_id}: correct\" but the "
                           f"grader's check says: {detail}")
@@ -446,7 +463,7 @@ def grade_notebook(job: Job, course: Course) -> Result:
         reason = f"not a readable notebook: {type(exc).__name__}: {' '.join(str(exc).split())}"
         exercises = expected_exercises(course, path.name, []) or [""]
         return Result(job, [Grade(job.submission, job.notebook, e, "unreadable", "", reason[:500])
-                            for e in exercises])
+                            for e in exercises], note="unreadable")
     calls = [call for source in cells for call in check_calls(source)]
     exercises = expected_exercises(course, path.name, calls)
     if not exercises:
@@ -454,7 +471,6 @@ def grade_notebook(job: Job, course: Course) -> Result:
                                 "known exercise, and the name does not start with a notebook "
                                 "number that has exercises")
     plan_ = plan(course, cells, exercises)
-    marker = f"@@slamcourse-grade-{secrets.token_hex(16)}@@"
     with tempfile.TemporaryDirectory(prefix="slamcourse-grade-") as tmp:
         root = Path(tmp)
         folder, package_parent = root / "work", root / "lib"
@@ -462,9 +478,8 @@ def grade_notebook(job: Job, course: Course) -> Result:
         package = package_parent / "slamcourse"
         shutil.copytree(Path(slamcourse.__file__).parent, package)
         hashes = package_hashes(package)
-        run_nb, grader_cells, origin, where = _notebook_cells(nb, job, plan_, package_parent,
-                                                              marker)
-        client, stop = _run(run_nb, job, folder, package_parent, marker, grader_cells)
+        run_nb, grader_cells, origin, where = _notebook_cells(nb, plan_, package_parent)
+        client, stop = _run(run_nb, job, folder, package_parent, grader_cells)
         now = package_hashes(package)
         changed = sorted(n for n in set(now) | set(hashes) if now.get(n) != hashes.get(n))
         grades = _grades_from_run(job, course, plan_, exercises, client, stop, origin, where)
