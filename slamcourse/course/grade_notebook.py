@@ -3,8 +3,9 @@
 :func:`grade_notebook` copies the notebook and the files of its folder into a temporary folder,
 adds the grader's cells (:mod:`slamcourse.course.grade_kernel`) to the notebook in memory, runs
 it top to bottom in a fresh kernel whose working directory and ``HOME`` are the copy, with a
-reduced environment and a deadline, keeps none of the outputs but the grader's result lines,
-and turns those into one :class:`Grade` per exercise.
+reduced environment and a deadline, keeps none of the outputs (the grader's cells send their
+results with the kernel's reply to them), and turns those into one :class:`Grade` per
+exercise.
 """
 
 from __future__ import annotations
@@ -405,9 +406,9 @@ def _first_error(client, origin: dict[int, int | None], before: int) -> str:
     return ""
 
 
-def _grades_from_run(job: Job, course: Course, plan_: Plan, exercises: list[str], client,
-                     stop: str | None, origin, where) -> list[Grade]:
-    """One grade per exercise from the result lines the grader cells printed."""
+def _grades_from_run(job: Job, plan_: Plan, exercises: list[str], client, stop: str | None,
+                     origin, where) -> list[Grade]:
+    """One grade per exercise, from the results of the grader's cells and how the run ended."""
     started = 0 in client.results
     expressions = {item[0]: item[1:] for items in plan_.after.values() for item in items}
     stop_status = "timeout" if stop == "timeout" else "error"
@@ -482,7 +483,7 @@ def grade_notebook(job: Job, course: Course) -> Result:
         client, stop = _run(run_nb, job, folder, package_parent, grader_cells)
         now = package_hashes(package)
         changed = sorted(n for n in set(now) | set(hashes) if now.get(n) != hashes.get(n))
-        grades = _grades_from_run(job, course, plan_, exercises, client, stop, origin, where)
+        grades = _grades_from_run(job, plan_, exercises, client, stop, origin, where)
     if changed:
         detail = f"the notebook changed the course's files: {', '.join(changed[:5])}"
         grades = [Grade(g.submission, g.notebook, g.exercise, "tampered", "", detail)

@@ -105,7 +105,7 @@ def _figure_png(exercise: str, grades: list[Grade]) -> str:
     for axes in (left, right):
         axes.xaxis.get_major_locator().set_params(integer=True)
     buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=80)
+    fig.savefig(buffer, format="png", dpi=80, metadata={"Software": None})
     return base64.b64encode(buffer.getvalue()).decode("ascii")
 
 
@@ -135,7 +135,8 @@ def report_html(results: list[Result]) -> str:
              f"{datetime.now(timezone.utc):%Y-%m-%d %H:%M} UTC. Each submission counts once "
              f"per exercise (its best copy).</p>",
              "<h2>Per exercise</h2><table><tr>" + _cells(["exercise", *STATUSES,
-                                                          "most frequent mistake"], "th")]
+                                                          "most frequent mistake"], "th")
+             + "</tr>"]
     for exercise, grades in by_exercise.items():
         statuses = Counter(g.status for g in grades.values())
         top = Counter(g.mistake for g in grades.values() if g.mistake).most_common(1)
