@@ -306,3 +306,23 @@ def test_check_calls_and_expected_exercises():
 def test_spreadsheet_formulas_are_defused():
     assert spreadsheet_safe("=HYPERLINK(\"x\")") == "'=HYPERLINK(\"x\")"
     assert spreadsheet_safe("alice") == "alice"
+
+
+def test_tampering_names_what_was_replaced(monkeypatch):
+    """What the grader's cells compare, here in this process: numpy and the registry."""
+    from slamcourse.course import grade_kernel
+    from slamcourse.exercises._framework import REGISTRY
+
+    load_all()
+    real_check = object()
+    monkeypatch.setattr(grade_kernel, "_pinned", grade_kernel._state())
+    monkeypatch.setattr(grade_kernel, "_setup", {"problems": [], "check": real_check,
+                                                 "namespace": {"check": real_check}})
+    assert grade_kernel.tampering() == []
+    monkeypatch.setattr(np, "allclose", lambda *args, **kwargs: True)
+    monkeypatch.setitem(REGISTRY, "01.2", REGISTRY["01.1"])
+    monkeypatch.setitem(grade_kernel._setup["namespace"], "check", print)
+    problems = grade_kernel.tampering()
+    assert problems[0].startswith("the notebook's `check` is not slamcourse.exercises.check")
+    assert "numpy.allclose" in problems[1]
+    assert "slamcourse.exercises._framework.REGISTRY['01.2']" in problems[1]
