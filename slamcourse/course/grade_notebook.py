@@ -390,7 +390,7 @@ def _notebook_cells(nb, plan_: Plan, package_parent: Path):
 def _stop_text(stop: str, client, origin: dict[int, int | None], timeout: float) -> str:
     """Why the run stopped, for the teacher: the cell that was running, in student numbers."""
     running = origin.get(client.running) if client.running is not None else None
-    cell = f"code cell {running}" if running else "the grader's own cell"
+    cell = f"code cell {running}" if running else "the grader's check of an answer"
     if stop == "timeout":
         return f"the notebook did not finish within {timeout:g} s ({cell} was running)"
     if stop == "died":

@@ -20,6 +20,7 @@ from collections import Counter, defaultdict
 from datetime import datetime, timezone
 from pathlib import Path
 
+from ..exercises import load_all
 from .grade_notebook import STATUSES, Grade, Result
 
 GRADE_COLUMNS = ("submission", "notebook", "exercise", "status", "mistake", "detail")
@@ -143,9 +144,12 @@ def report_html(results: list[Result]) -> str:
         parts.append("<tr>" + _cells([exercise, *(statuses[s] for s in STATUSES),
                                       f"{top[0][0]} ({top[0][1]})" if top else ""]) + "</tr>")
     parts.append("</table>")
+    registry = load_all()
     for exercise, grades in by_exercise.items():
         png = _figure_png(exercise, list(grades.values()))
-        parts.append(f"<h3>Exercise {html.escape(exercise)}</h3>"
+        known = registry.get(exercise)
+        task = f" ({known.kind}): {known.todo}" if known else ""
+        parts.append(f"<h3>Exercise {html.escape(exercise + task)}</h3>"
                      f"<img alt='statuses and mistakes of exercise {html.escape(exercise)}' "
                      f"src='data:image/png;base64,{png}'>")
     ungraded = [r for r in results if not r.grades]

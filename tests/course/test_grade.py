@@ -4,6 +4,7 @@ notebooks, graded once (about 8 kernels, two at a time), then what it wrote is c
 import argparse
 import csv
 import hashlib
+import io
 import json
 import resource
 import shutil
@@ -17,7 +18,9 @@ import pytest
 from slamcourse import cli
 from slamcourse.course import grade
 from slamcourse.course.grade_notebook import (
+    Grade,
     Job,
+    Result,
     check_calls,
     expected_exercises,
     grade_notebook,
@@ -107,7 +110,8 @@ def _build_class(root: Path, observed: Path) -> Path:
     shutil.copy(STUDENT_01, _dir(cls / "alice" / "old") / STUDENT_01.name)  # a second copy
     (_dir(cls / "alice" / ".ipynb_checkpoints") / "x-checkpoint.ipynb").write_text("{")
     (_dir(cls / "alice" / "solutions") / "x.ipynb").write_text("{")
-    shutil.copy(STUDENT_01, _dir(cls / "bob") / STUDENT_01.name)
+    _write(cls / "bob" / STUDENT_01.name, _with_cell_after(  # passes the library's hat instead
+        STUDENT_01, 'check("01.2", hat)', 'check("01.2", sc.hat)'))
     _write(cls / "carol <script>" / "01_points_vectors_frames.ipynb", CAROL)
     _write(cls / "dave" / "01_points_vectors_frames.ipynb", _with_cell_after(
         SOLUTION_01, 'check("01.2"', "import slamcourse.exercises._framework as f\n"
@@ -181,6 +185,9 @@ def test_solution_is_correct_and_student_version_not_attempted(graded):
     exercises = {e for e in load_all() if e.startswith("01.")}
     assert _statuses(graded, "alice") == dict.fromkeys(exercises, "correct")
     assert _statuses(graded, "bob") == dict.fromkeys(exercises, "not attempted")
+    bob = graded["by"]["bob", STUDENT_01.name, "01.2"]["detail"]
+    assert "graded `hat`, the answer of the course's check cell" in bob
+    assert "passes `sc.hat`, which gives: Exercise 01.2: correct" in bob
     assert _statuses(graded, "alice", "old/01_points_vectors_frames.ipynb") == dict.fromkeys(
         exercises, "not attempted")
 
@@ -301,6 +308,24 @@ def test_check_calls_and_expected_exercises():
         e for e in course.exercises if e.startswith("03.")]
     assert expected_exercises(course, "notes.ipynb", [("99.1", "f")]) == []
     assert course.answers["01.2"] == "hat"
+
+
+def test_progress_is_a_bar_on_a_terminal_and_lines_elsewhere(capsys):
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    job = Job("x.ipynb", "alice", "01_x.ipynb", 5)
+    result = Result(job, [Grade("alice", "01_x.ipynb", "01.1", "correct")])
+    terminal, log = Terminal(), io.StringIO()
+    for stream in (terminal, log):
+        progress = grade.Progress(2, stream)
+        progress.step(result)
+        progress.step(result)
+    assert terminal.getvalue().startswith("\r[###############...............] 1/2 notebooks")
+    assert terminal.getvalue().endswith("\n") and terminal.getvalue().count("\n") == 1
+    assert log.getvalue().splitlines() == ["[1/2] alice 01_x.ipynb: 1 of 1 correct",
+                                           "[2/2] alice 01_x.ipynb: 1 of 1 correct"]
 
 
 def test_spreadsheet_formulas_are_defused():
