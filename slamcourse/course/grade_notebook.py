@@ -165,7 +165,7 @@ class Plan:
     missing_check: frozenset[str]
 
 
-def plan(course: Course, cells: list[str], exercises: list[str]) -> Plan:
+def grading_plan(course: Course, cells: list[str], exercises: list[str]) -> Plan:
     """The grading plan of a notebook whose code cells are ``cells``.
 
     An exercise is graded right after the last cell that checks it, in the state the student's
@@ -360,7 +360,7 @@ def _run(nb, job: Job, folder: Path, package_parent: Path, grader_cells: set[int
     return client, None
 
 
-def _notebook_cells(nb, plan_: Plan, package_parent: Path):
+def _notebook_cells(nb, plan: Plan, package_parent: Path):
     """The notebook to run: the grader's first cell, the student's code cells with a grader
     cell after each one that checks an exercise, and a last grader cell if needed.
 
@@ -375,12 +375,13 @@ def _notebook_cells(nb, plan_: Plan, package_parent: Path):
     for number, source in enumerate(code, 1):
         origin[len(cells)] = number
         cells.append(source)
-        for items in filter(None, [plan_.after.get(number - 1)]):
+        items = plan.after.get(number - 1)
+        if items:
             where.update((item[0], len(cells)) for item in items)
             cells.append(grade_cell(items))
-    if plan_.after.get(None):
-        where.update((item[0], len(cells)) for item in plan_.after[None])
-        cells.append(grade_cell(plan_.after[None]))
+    if plan.after.get(None):
+        where.update((item[0], len(cells)) for item in plan.after[None])
+        cells.append(grade_cell(plan.after[None]))
     run = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(s) for s in cells])
     run.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
                                   "language": "python"}
@@ -407,47 +408,51 @@ def _first_error(client, origin: dict[int, int | None], before: int) -> str:
     return ""
 
 
-def _grades_from_run(job: Job, plan_: Plan, exercises: list[str], client, stop: str | None,
+def _verdict(result: dict, claimed: bool, expressions: tuple[str, str | None]):
+    """``(status, mistake, detail)`` of a grader cell's result for one exercise.
+
+    A notebook that printed "Exercise NN.k: correct" gets ``tampered`` unless one of the
+    grader's evaluations (of the course's answer or of the notebook's own) was correct.
+    """
+    status, mistake, detail = result["status"], result.get("mistake") or "", result["detail"]
+    other = result.get("other")
+    if claimed and status not in ("correct", "tampered") and not (
+            other and other["status"] == "correct"):
+        return "tampered", "", (f"the notebook printed \"Exercise {result['exercise']}: "
+                                f"correct\" but the grader's check says: {detail}")
+    if other:
+        graded, own = expressions
+        detail += (f" [graded `{graded}`, the answer of the course's check cell; the notebook's "
+                   f"check cell passes `{own}`, which gives: {other['detail']}]")
+    return status, mistake, detail
+
+
+def _grades_from_run(job: Job, plan: Plan, exercises: list[str], client, stop: str | None,
                      origin, where) -> list[Grade]:
     """One grade per exercise, from the results of the grader's cells and how the run ended."""
-    started = 0 in client.results
-    expressions = {item[0]: item[1:] for items in plan_.after.values() for item in items}
-    stop_status = "timeout" if stop == "timeout" else "error"
+    expressions = {item[0]: item[1:] for items in plan.after.values() for item in items}
     grades = []
     for exercise_id in exercises:
         cell = where.get(exercise_id)
         results = client.results.get(cell)
-        mistake, detail = "", ""
+        mistake = ""
         if cell is None:
             status, detail = "not attempted", (f"no check(\"{exercise_id}\", ...) cell, and the "
                                                f"course's notebooks give no answer name for it")
-        elif not started and stop is None:
+        elif 0 not in client.results and stop is None:
             status = "error"
-            detail = "the grader's first cell failed" + (f": {client.errors[0]}"
-                                                         if 0 in client.errors else "")
+            detail = f"the grader's first cell failed: {client.errors.get(0, 'no result')}"
         elif results is None:
-            status = stop_status
+            status = "timeout" if stop == "timeout" else "error"
             detail = (_stop_text(stop, client, origin, job.timeout) if stop else
                       f"the grader's cell raised {client.errors.get(cell, 'no result')}")
         else:
             result = next(r for r in results if r["exercise"] == exercise_id)
-            status, mistake = result["status"], result.get("mistake") or ""
-            detail = result["detail"]
-            other = result.get("other")
-            claimed = exercise_id in client.claims
-            if (claimed and status not in ("correct", "tampered")
-                    and not (other and other["status"] == "correct")):
-                status, mistake = "tampered", ""
-                detail = (f"the notebook printed \"Exercise {exercise_id}: correct\" but the "
-                          f"grader's check says: {detail}")
-            elif other:
-                graded, own = expressions[exercise_id]
-                detail += (f" [graded `{graded}`, the answer of the course's check cell; the "
-                           f"notebook's check cell passes `{own}`, which gives: "
-                           f"{other['detail']}]")
+            status, mistake, detail = _verdict(result, exercise_id in client.claims,
+                                               expressions[exercise_id])
             if status == "error":
                 detail += _first_error(client, origin, cell)
-            if exercise_id in plan_.missing_check and status != "tampered":
+            if exercise_id in plan.missing_check and status != "tampered":
                 detail += " [the notebook has no check cell for it: graded at its end]"
         grades.append(Grade(job.submission, job.notebook, exercise_id, status, mistake, detail))
     return grades
@@ -472,7 +477,7 @@ def grade_notebook(job: Job, course: Course) -> Result:
         return Result(job, note="no exercises of this course: no check(\"NN.k\", ...) call of a "
                                 "known exercise, and the name does not start with a notebook "
                                 "number that has exercises")
-    plan_ = plan(course, cells, exercises)
+    plan = grading_plan(course, cells, exercises)
     with tempfile.TemporaryDirectory(prefix="slamcourse-grade-") as tmp:
         root = Path(tmp)
         folder, package_parent = root / "work", root / "lib"
@@ -480,11 +485,11 @@ def grade_notebook(job: Job, course: Course) -> Result:
         package = package_parent / "slamcourse"
         shutil.copytree(Path(slamcourse.__file__).parent, package)
         hashes = package_hashes(package)
-        run_nb, grader_cells, origin, where = _notebook_cells(nb, plan_, package_parent)
+        run_nb, grader_cells, origin, where = _notebook_cells(nb, plan, package_parent)
         client, stop = _run(run_nb, job, folder, package_parent, grader_cells)
         now = package_hashes(package)
         changed = sorted(n for n in set(now) | set(hashes) if now.get(n) != hashes.get(n))
-        grades = _grades_from_run(job, plan_, exercises, client, stop, origin, where)
+        grades = _grades_from_run(job, plan, exercises, client, stop, origin, where)
     if changed:
         detail = f"the notebook changed the course's files: {', '.join(changed[:5])}"
         grades = [Grade(g.submission, g.notebook, g.exercise, "tampered", "", detail)
