@@ -351,3 +351,17 @@ def test_tampering_names_what_was_replaced(monkeypatch):
     assert problems[0].startswith("the notebook's `check` is not slamcourse.exercises.check")
     assert "numpy.allclose" in problems[1]
     assert "slamcourse.exercises._framework.REGISTRY['01.2']" in problems[1]
+
+
+def test_a_kernel_that_cannot_start_is_an_error_and_exit_1(tmp_path, monkeypatch):
+    spec = _dir(tmp_path / "jupyter" / "kernels" / "python3")
+    (spec / "kernel.json").write_text(json.dumps({
+        "argv": [str(tmp_path / "no-such-python"), "-f", "{connection_file}"],
+        "display_name": "broken", "language": "python"}))
+    monkeypatch.setenv("JUPYTER_PATH", str(tmp_path / "jupyter"))
+    shutil.copy(STUDENT_01, _dir(tmp_path / "class" / "ann") / STUDENT_01.name)
+    out = tmp_path / "out"
+    assert cli.main(["grade", str(tmp_path / "class"), "--out", str(out), "--jobs", "1"]) == 1
+    rows = _read_csv(out / "grades.csv")
+    assert {r["status"] for r in rows} == {"error"} and len(rows) == 4
+    assert all("the grader could not run the notebook" in r["detail"] for r in rows)
