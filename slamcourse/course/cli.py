@@ -7,7 +7,8 @@ function of the module that does the work.
 - ``start`` (:mod:`~slamcourse.course.start`): copy the student notebooks into a work folder;
 - ``build`` (:mod:`~slamcourse.course.build`): the student notebooks from the solutions, executed;
 - ``site`` (:mod:`~slamcourse.course.site`): the course as static HTML pages;
-- ``convert`` (:mod:`slamcourse.convert`): one rotation in any form, printed in every other form.
+- ``convert`` (:mod:`slamcourse.convert`): one rotation in any form, printed in every other form;
+- ``grade`` (:mod:`~slamcourse.course.grade`): grade a class's notebooks with the course's checks.
 """
 
 from __future__ import annotations
@@ -187,14 +188,16 @@ def _add_convert(sub) -> None:
     p.set_defaults(func=_run_convert, parser=p)
 
 
-# --- grade -------------------------------------------------------------------------------------
-# ``slamcourse.course.grade`` provides ``add_arguments(parser)`` and ``run(args) -> int``; it is
-# registered here, after the other commands, as:
-#
-#     from .grade import add_arguments, run
-#     p = sub.add_parser("grade", help=...)
-#     add_arguments(p)
-#     p.set_defaults(func=run)
+# --- grade: a class's notebooks, graded with the course's own checks -------------------------
+
+
+def _add_grade(sub) -> None:
+    from . import grade
+
+    p = sub.add_parser("grade", help="grade a class's notebooks with the course's checks: "
+                       "grades.csv, summary.csv, report.html")
+    grade.add_arguments(p)
+    p.set_defaults(func=grade.run)
 
 
 def make_parser() -> argparse.ArgumentParser:
@@ -205,7 +208,7 @@ def make_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"slamcourse {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for add in (_add_start_and_lab, _add_build, _add_site, _add_convert):
+    for add in (_add_start_and_lab, _add_build, _add_site, _add_convert, _add_grade):
         add(sub)
     return parser
 
