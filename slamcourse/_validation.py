@@ -13,6 +13,19 @@ import math
 import numpy as np
 
 
+def index_text(index: tuple[int, ...], first: bool = False) -> str:
+    """Say which item of a batch an error message means: ``" at index (2, 0)"``, or with
+    ``first`` ``" (first at index (2, 0))"``; ``""`` for a single item (``index == ()``).
+
+    >>> index_text((2, 0)), index_text((5,), first=True), index_text(())
+    (' at index (2, 0)', ' (first at index (5,))', '')
+    """
+    if not index:
+        return ""
+    at = f"at index {tuple(int(i) for i in index)}"
+    return f" (first {at})" if first else f" {at}"
+
+
 def _shape_text(trailing: tuple[int, ...]) -> str:
     """Render a trailing shape as ``(..., 3, 3)``."""
     return "(" + ", ".join(["..."] + [str(n) for n in trailing]) + ")"
@@ -64,15 +77,22 @@ def as_array(value, name: str, trailing: tuple[int, ...] = (), finite: bool = Tr
     Raises
     ------
     ValueError
-        If the value is not numeric, has the wrong trailing shape, or (with ``finite``) holds
-        NaN or inf.
+        If the value is not real numbers (complex values are refused, not cut to their real
+        part), has the wrong trailing shape, or (with ``finite``) holds NaN or inf.
     """
     try:
-        arr = np.asarray(value, dtype=np.float64)
+        arr = np.asarray(value)
+        if not np.iscomplexobj(arr):
+            arr = arr.astype(np.float64, copy=False)
     except (TypeError, ValueError) as exc:
         raise ValueError(
             f"{name}: expected real numbers, got {type(value).__name__} ({exc})"
         ) from None
+    if np.iscomplexobj(arr):  # numpy would drop the imaginary part with a ComplexWarning
+        raise ValueError(
+            f"{name}: expected real numbers, got {arr.dtype} values (largest |imaginary part| "
+            f"{largest_magnitude(arr.imag):.3g})"
+        )
     k = len(trailing)
     if arr.ndim < k or arr.shape[arr.ndim - k :] != trailing:
         raise ValueError(
@@ -89,8 +109,8 @@ def refuse_non_finite(arr: np.ndarray, name: str) -> None:
         bad = ~np.isfinite(arr)
         first = tuple(int(i) for i in np.argwhere(bad)[0])
         raise ValueError(
-            f"{name}: expected finite values, got {int(bad.sum())} non-finite "
-            f"(first at index {first}: {arr[first]})"
+            f"{name}: expected finite values, got {int(bad.sum())} non-finite (the first is "
+            f"{arr[first]}{index_text(first)})"
         )
 
 

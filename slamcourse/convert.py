@@ -44,11 +44,10 @@ import argparse
 import functools
 import json
 import sys
-import warnings
 
 import numpy as np
 
-from .euler import GimbalLockWarning, matrix_to_euler_zyx
+from .euler import matrix_to_euler_zyx
 from .quaternion import (
     axis_angle_to_quat,
     euler_zyx_to_quat,
@@ -58,7 +57,7 @@ from .quaternion import (
     quat_to_rotvec,
     rotvec_to_quat,
 )
-from .rotation import project_to_rotation
+from .rotation import project_to_rotation, rotation_residual
 
 #: The forms of input: name -> (the numbers it takes, what they are).
 FORMS = {
@@ -143,8 +142,7 @@ def _unit(vector: np.ndarray, what: str, notes: list[str]) -> np.ndarray:
 def _checked_matrix(values: np.ndarray, tol: float, notes: list[str]) -> np.ndarray:
     """The rotation of a ``matrix`` input: as given, projected onto SO(3), or refused."""
     M = values.reshape(3, 3)
-    residual = float(np.linalg.norm(M.T @ M - np.eye(3)))
-    det = float(np.linalg.det(M))
+    residual, det = (float(x) for x in rotation_residual(M))
     if residual <= ROUNDING_TOLERANCE and det > 0:
         return M
     nearest = project_to_rotation(M)
@@ -185,22 +183,9 @@ def _input_rotation(form: str, values: np.ndarray, unit: float, tol: float,
 
 
 def _euler_and_lock(R: np.ndarray) -> tuple[np.ndarray, bool]:
-    """Z-Y-X Euler angles of ``R`` and whether it is at gimbal lock.
-
-    The lock is what :func:`slamcourse.matrix_to_euler_zyx` reports with its
-    ``GimbalLockWarning``; here that warning becomes a note of the result, so it is caught
-    (any other warning is passed on).
-    """
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        euler = np.array(matrix_to_euler_zyx(R), dtype=float)
-    lock = False
-    for w in caught:
-        if issubclass(w.category, GimbalLockWarning):
-            lock = True
-        else:
-            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
-    return euler, lock
+    """Z-Y-X Euler angles of ``R`` and whether it is at gimbal lock (a note of the result)."""
+    *euler, lock = matrix_to_euler_zyx(R, return_lock=True)
+    return np.array(euler, dtype=float), bool(lock)
 
 
 def _special_case_notes(axis, angle: float, euler, lock: bool, notes: list[str]) -> None:

@@ -17,13 +17,13 @@ yaw + roll (pitch = -90°), so the angles are not unique there.
 
 from __future__ import annotations
 
-import math
 import warnings
 from functools import partial
 
 import numpy as np
 
-from ._blocks import arctan2, blockwise, copysign, cos, selection, sin, sqrt, where
+from ._blocks import blockwise, cos, sin
+from ._kernels import matrix_to_euler_zyx as _matrix_to_euler_zyx_rows
 from ._validation import as_array, check_positive
 from .rotation import ROTATION_TOL, as_rotation_matrix
 
@@ -51,35 +51,6 @@ def _euler_zyx_to_matrix_rows(yaw, pitch, roll):
     ]
 
 
-def _without_minus_pi(angle):
-    """Map -pi (what ``atan2(-0.0, x < 0)`` returns) to +pi, so angles lie in (-pi, pi]."""
-    return where(angle == -math.pi, math.pi, angle)
-
-
-def _matrix_to_euler_zyx_rows(R, lock_tol):
-    r"""Kernel: (yaw, pitch, roll, locked) of rotation matrices ``R[i][j]``.
-
-    Away from the lock: :math:`c_p = \sqrt{R_{00}^2 + R_{10}^2}`,
-    :math:`p = \operatorname{atan2}(-R_{20}, c_p)`, :math:`y = \operatorname{atan2}(R_{10}, R_{00})`
-    (so :math:`c_y = R_{00} / c_p`, :math:`s_y = R_{10} / c_p`), and roll from what is left,
-    :math:`R_z(y)^T R = R_y(p) R_x(r)`, whose entries (1, 1) and (1, 2) are :math:`c_r` and
-    :math:`-s_r`: :math:`r = \mathrm{atan2}(s_y R_{02} - c_y R_{12}, c_y R_{11} - s_y R_{01})`,
-    evaluated as :math:`\mathrm{atan2}(R_{10} R_{02} - R_{00} R_{12}, R_{00} R_{11} -
-    R_{10} R_{01})`: both arguments times :math:`c_p > 0`, which leaves the angle unchanged.
-    At the lock (:math:`c_p <` ``lock_tol``): :math:`r = 0`, :math:`p = \pm\pi/2` (the sign of
-    :math:`-R_{20}`) and :math:`y = \operatorname{atan2}(-R_{01}, R_{11})`.
-    """
-    (r00, r01, r02), (r10, r11, r12), (r20, _, _) = R
-    cos_pitch = sqrt(r00 * r00 + r10 * r10)
-    locked = cos_pitch < lock_tol
-    at_lock = selection(locked)
-    yaw = arctan2(at_lock(-r01, r10), at_lock(r11, r00))
-    pitch = at_lock(copysign(0.5 * math.pi, -r20), arctan2(-r20, cos_pitch))
-    # (c_y, s_y) = (r00, r10) / cos_pitch, and atan2 needs its arguments only up to that factor
-    roll = at_lock(0.0, arctan2(r10 * r02 - r00 * r12, r00 * r11 - r10 * r01))
-    return _without_minus_pi(yaw), pitch, _without_minus_pi(roll), locked
-
-
 def euler_zyx_to_matrix(yaw, pitch, roll):
     r"""Rotation matrix of intrinsic Z-Y-X Euler angles, :math:`R = R_z(y) R_y(p) R_x(r)`.
 
@@ -105,7 +76,9 @@ def euler_zyx_to_matrix(yaw, pitch, roll):
     return blockwise(_euler_zyx_to_matrix_rows, [(yaw, 0), (pitch, 0), (roll, 0)], (3, 3))
 
 
-def matrix_to_euler_zyx(R, tol: float = ROTATION_TOL, lock_tol: float = LOCK_TOL):
+def matrix_to_euler_zyx(
+    R, tol: float = ROTATION_TOL, lock_tol: float = LOCK_TOL, *, return_lock: bool = False
+):
     r"""Intrinsic Z-Y-X Euler angles (yaw, pitch, roll) of rotation matrices.
 
     One consistent extraction (neither ``arcsin`` nor three independent ``atan2``):
@@ -125,7 +98,9 @@ def matrix_to_euler_zyx(R, tol: float = ROTATION_TOL, lock_tol: float = LOCK_TOL
     Gimbal lock: when :math:`\cos p = \sqrt{R_{00}^2 + R_{10}^2} <` ``lock_tol``, only
     yaw - roll (pitch = +90°) or yaw + roll (pitch = -90°) is defined. Then roll = 0,
     pitch = ±pi/2 exactly and :math:`y = \operatorname{atan2}(-R_{01}, R_{11})`, and one
-    :class:`GimbalLockWarning` per call says how many matrices were at the lock.
+    :class:`GimbalLockWarning` per call says how many matrices were at the lock; with
+    ``return_lock=True`` the lock is returned instead, as a fourth result, and nothing warns
+    (for a caller that handles the lock itself, with no warning to catch).
 
     Parameters
     ----------
@@ -136,6 +111,8 @@ def matrix_to_euler_zyx(R, tol: float = ROTATION_TOL, lock_tol: float = LOCK_TOL
     lock_tol : float, optional
         Gimbal-lock threshold on :math:`\cos p`, default ``1e-15``. The angles returned at
         the lock rebuild ``R`` to about ``lock_tol``, so keep it small.
+    return_lock : bool, optional
+        Also return ``locked`` (and do not warn). Default False.
 
     Returns
     -------
@@ -145,6 +122,8 @@ def matrix_to_euler_zyx(R, tol: float = ROTATION_TOL, lock_tol: float = LOCK_TOL
         In [-pi/2, pi/2].
     roll : numpy.ndarray, shape (...)
         In (-pi, pi]; 0 at the lock.
+    locked : numpy.bool_ or numpy.ndarray of bool, shape (...)
+        Only with ``return_lock=True``: whether each matrix is at the lock.
 
     Raises
     ------
@@ -155,12 +134,21 @@ def matrix_to_euler_zyx(R, tol: float = ROTATION_TOL, lock_tol: float = LOCK_TOL
     Warns
     -----
     GimbalLockWarning
-        If any matrix is at the lock.
+        If any matrix is at the lock (not with ``return_lock=True``).
     """
     R = as_rotation_matrix(R, "R", tol)
     kernel = partial(_matrix_to_euler_zyx_rows, lock_tol=check_positive(lock_tol, "lock_tol"))
     yaw, pitch, roll, locked = blockwise(kernel, [(R, 2)], [(), (), (), ()])
-    warn_gimbal_lock(locked, "matrices", lock_tol)
+    return lock_result(yaw, pitch, roll, locked, "matrices", lock_tol, return_lock)
+
+
+def lock_result(yaw, pitch, roll, locked, what: str, lock_tol: float, return_lock: bool):
+    """``(yaw, pitch, roll, locked)`` with ``return_lock``, else ``(yaw, pitch, roll)`` and one
+    :class:`GimbalLockWarning` saying how many of the ``what`` were at the lock."""
+    locked = locked != 0.0  # the kernel's flag, as bool
+    if return_lock:
+        return yaw, pitch, roll, locked
+    warn_gimbal_lock(locked, what, lock_tol)
     return yaw, pitch, roll
 
 
@@ -173,5 +161,5 @@ def warn_gimbal_lock(locked, what: str, lock_tol: float) -> None:
             f"{lock_tol:g}): roll set to 0, yaw carries yaw - roll (pitch = +90 deg) or "
             "yaw + roll (pitch = -90 deg)",
             GimbalLockWarning,
-            stacklevel=3,
+            stacklevel=4,
         )

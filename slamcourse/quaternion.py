@@ -29,31 +29,23 @@ from functools import partial
 
 import numpy as np
 
-from ._blocks import (
-    all_true,
-    arctan2,
-    blockwise,
-    copysign,
-    cos,
-    maximum,
-    reciprocal,
-    selection,
-    sin,
-    sqrt,
-    where,
-)
-from ._validation import as_array, check_positive, refuse_non_finite
-from .euler import LOCK_TOL, _matrix_to_euler_zyx_rows, warn_gimbal_lock
-from .rotation import ROTATION_TOL, _dot, as_rotation_matrix
-from .rotvec import (
-    _DEFAULT_AXIS,
+from . import _kernels
+from ._blocks import all_true, arctan2, blockwise, cos, maximum, reciprocal, selection, sin, sqrt
+from ._kernels import (
     SQUARES_IN_RANGE,
-    _half_angle_to_matrix_rows,
-    _quarter_angle_quat,
-    _unit_and_norm,
-    as_axis_angle,
-    as_rotvec,
+    cross,
+    dot,
+    first_component_positive,
+    rotvec_to_scaled_quat,
+    squared_norm,
+    unit_and_norm,
 )
+from ._kernels import matrix_to_euler_zyx as _matrix_to_euler_zyx_rows
+from ._kernels import quat_to_matrix as _quat_to_matrix_rows
+from ._validation import as_array, check_positive, index_text, refuse_non_finite
+from .euler import LOCK_TOL, lock_result
+from .rotation import ROTATION_TOL, as_rotation_matrix
+from .rotvec import as_axis_angle, as_rotvec
 
 #: Smallest accepted quaternion norm, :math:`\sqrt{\text{smallest normal float64}}` (1.5e-154):
 #: below it :math:`|q|^2` underflows, so such a quaternion counts as zero.
@@ -90,7 +82,7 @@ def _check_norms(q, n2, name: str, allow_zero: bool = False):
         return
     refuse_non_finite(q, name)
     index = tuple(int(i) for i in np.argwhere(~inside)[0])
-    at = f" at index {index}" if index else ""
+    at = index_text(index)
     norm = math.hypot(*np.broadcast_to(q, np.shape(n2) + (4,))[index])
     if norm < MIN_NORM:
         raise ValueError(
@@ -117,39 +109,13 @@ def _inverse_rows(q, norm2):
     return [c / norm2 for c in _conjugate(q)]
 
 
-def _cross(a, b):
-    """The cross product :math:`a \\times b` of 3-vectors."""
-    ax, ay, az = a
-    bx, by, bz = b
-    return [ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx]
-
-
-def _squared_norm(q):
-    """:math:`|q|^2 = w^2 + x^2 + y^2 + z^2`."""
-    w, x, y, z = q
-    return w * w + x * x + y * y + z * z
-
-
-def _first_component_positive(q):
-    """Of ``q`` and ``-q`` (the same rotation), row by row, the one whose first non-zero
-    component is positive: the one with ``w > 0``, and when ``w = 0`` (an angle of exactly pi)
-    the one whose axis has its first non-zero component positive."""
-    w, x, y, z = q
-    first = w
-    if not all_true(w != 0.0):  # some w = 0 exactly: those rows are decided by their axis
-        first = where(w != 0.0, w, where(x != 0.0, x, where(y != 0.0, y, z)))
-    sign = copysign(1.0, first)
-    return [sign * c + 0.0 for c in q]  # + 0.0: a flipped 0 is 0, not -0
-
-
 def _product_rows(qa, qb):
     r"""Kernel: the Hamilton product :math:`[s_a s_b - v_a^T v_b,\; s_a v_b + s_b v_a +
     v_a \times v_b]`."""
     sa, va = qa[0], qa[1:]
     sb, vb = qb[0], qb[1:]
-    cross = _cross(va, vb)
-    vector = [sa * b + sb * a + c for a, b, c in zip(va, vb, cross, strict=True)]
-    return [sa * sb - _dot(va, vb), *vector]
+    vector = [sa * b + sb * a + c for a, b, c in zip(va, vb, cross(va, vb), strict=True)]
+    return [sa * sb - dot(va, vb), *vector]
 
 
 def _rotate_rows(q, p):
@@ -157,27 +123,21 @@ def _rotate_rows(q, p):
     \right)`, which equals the vector part of :math:`q [0, p] q^{-1}`, and :math:`|q|^2` (for
     the caller's check)."""
     w, v = q[0], q[1:]
-    norm2 = _squared_norm(q)
+    norm2 = squared_norm(q)
     s = 2.0 * reciprocal(norm2)  # = 2 / |q|^2 (exactly: doubling is exact)
-    t = _cross(v, p)
-    u = _cross(v, t)
+    t = cross(v, p)
+    u = cross(v, t)
     return [pi + s * (w * ti + ui) for pi, ti, ui in zip(p, t, u, strict=True)], norm2
-
-
-def _quat_to_matrix_rows(q):
-    r"""Kernel: the rotation matrix of ``q / |q|``, and :math:`|q|^2` (for the caller's check):
-    the half-angle form of Rodrigues' formula (:mod:`slamcourse.rotvec`) with ``q = [w, u]``."""
-    return _half_angle_to_matrix_rows(q[0], q[1:])
 
 
 def _quat_to_axis_angle_rows(q):
     r"""Kernel: unit axis and angle in [0, pi]: :math:`\theta = 2 \operatorname{atan2}(|v|, w)`
     after flipping to ``w >= 0``, :math:`n = v / |v|` (``DEFAULT_AXIS`` when ``v = 0``)."""
-    q = _first_component_positive(q)
-    unit, norm_v = _unit_and_norm(q[1:])
+    q = first_component_positive(q)
+    unit, norm_v = unit_and_norm(q[1:])
     angle = 2.0 * arctan2(norm_v, q[0])
     has_axis = selection(norm_v > 0.0)  # a no-op when every row has an axis
-    return [has_axis(c, d) for c, d in zip(unit, _DEFAULT_AXIS, strict=True)], angle
+    return [has_axis(c, d) for c, d in zip(unit, _kernels.DEFAULT_AXIS, strict=True)], angle
 
 
 def _quat_to_rotvec_rows(q):
@@ -191,7 +151,7 @@ def _rotvec_to_quat_rows(v):
     :math:`\theta = |v|`, from :math:`\tau = \tan(\theta/4)` as in Rodrigues' formula (see
     :mod:`slamcourse.rotvec`): :math:`q = [1 - \tau^2,\; \frac{2\tau}{\theta} v]
     / (1 + \tau^2)`."""
-    w, u, tau = _quarter_angle_quat(v)
+    w, u, tau = rotvec_to_scaled_quat(v)
     scale = 1.0 + tau * tau
     return [w / scale, *(c / scale for c in u)]
 
@@ -199,7 +159,7 @@ def _rotvec_to_quat_rows(v):
 def _axis_angle_to_quat_rows(axis, angle):
     r"""Kernel: :math:`q = [\cos(\theta/2),\; \sin(\theta/2)\, a / |a|]` for axes ``a`` (a zero
     axis, allowed with the angle 0, gives ``[1, 0, 0, 0]``)."""
-    n, _ = _unit_and_norm(axis)
+    n, _ = unit_and_norm(axis)
     half = 0.5 * angle
     sin_half = sin(half)
     return [cos(half), *(sin_half * c for c in n)]
@@ -236,8 +196,8 @@ def _matrix_to_quat_rows(R):
     w_or_x, y_or_z = selection(ww >= xx), selection(yy >= zz)
     from_wx = selection(maximum(ww, xx) >= maximum(yy, zz))
     row = [from_wx(w_or_x(kw, kx), y_or_z(ky, kz)) for kw, kx, ky, kz in zip(*K, strict=True)]
-    norm = sqrt(_squared_norm(row))
-    return [c / norm for c in _first_component_positive(row)]
+    norm = sqrt(squared_norm(row))
+    return [c / norm for c in first_component_positive(row)]
 
 
 def _euler_zyx_to_quat_rows(yaw, pitch, roll):
@@ -269,7 +229,7 @@ def _slerp_rows(q0, q1, t):
     its angle in [0, pi], so the path is the shorter arc; scaling it by ``t`` and mapping it back
     with :func:`rotvec_to_quat`'s kernel is accurate when ``q0`` and ``q1`` are close.
     """
-    norm0 = sqrt(_squared_norm(q0))
+    norm0 = sqrt(squared_norm(q0))
     q0 = [c / norm0 for c in q0]
     relative = _product_rows(_conjugate(q0), q1)
     step = _rotvec_to_quat_rows([t * c for c in _quat_to_rotvec_rows(relative)])
@@ -681,14 +641,15 @@ def euler_zyx_to_quat(yaw, pitch, roll):
     return blockwise(_euler_zyx_to_quat_rows, [(yaw, 0), (pitch, 0), (roll, 0)], (4,))
 
 
-def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
+def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL, *, return_lock: bool = False):
     r"""Intrinsic Z-Y-X Euler angles (yaw, pitch, roll) of quaternions.
 
     The angles are those of :func:`slamcourse.matrix_to_euler_zyx` applied to
     ``quat_to_matrix(q)``: one consistent extraction for both (the same kernel, run block by
     block on the matrix of each quaternion), with the same ranges and the same gimbal-lock
-    handling (roll = 0 and a :class:`slamcourse.GimbalLockWarning` at pitch = ±90°). Any
-    non-zero scale of ``q`` gives the same angles.
+    handling (roll = 0 and a :class:`slamcourse.GimbalLockWarning` at pitch = ±90°, or the
+    lock flag returned with ``return_lock=True``). Any non-zero scale of ``q`` gives the same
+    angles.
 
     Parameters
     ----------
@@ -697,6 +658,8 @@ def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
     lock_tol : float, optional
         Gimbal-lock threshold on :math:`\cos\theta`, default ``1e-15`` (see
         :func:`slamcourse.matrix_to_euler_zyx`).
+    return_lock : bool, optional
+        Also return ``locked`` (and do not warn). Default False.
 
     Returns
     -------
@@ -706,6 +669,8 @@ def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
         In [-pi/2, pi/2].
     roll : numpy.ndarray, shape (...)
         In (-pi, pi]; 0 at the lock.
+    locked : numpy.bool_ or numpy.ndarray of bool, shape (...)
+        Only with ``return_lock=True``: whether each quaternion is at the lock.
 
     Raises
     ------
@@ -715,14 +680,13 @@ def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
     Warns
     -----
     GimbalLockWarning
-        If any quaternion is at the lock.
+        If any quaternion is at the lock (not with ``return_lock=True``).
     """
     q = as_array(q, "q", (4,), finite=False)  # NaN and inf fail the norm check
     kernel = partial(_quat_to_euler_zyx_rows, lock_tol=check_positive(lock_tol, "lock_tol"))
     yaw, pitch, roll, locked, norm2 = blockwise(kernel, [(q, 1)], [(), (), (), (), ()])
     _check_norms(q, norm2, "q")
-    warn_gimbal_lock(locked, "quaternions", lock_tol)
-    return yaw, pitch, roll
+    return lock_result(yaw, pitch, roll, locked, "quaternions", lock_tol, return_lock)
 
 
 def quat_slerp(q0, q1, t):

@@ -14,7 +14,8 @@ from __future__ import annotations
 import numpy as np
 
 from ._blocks import all_true, blockwise, sqrt
-from ._validation import as_array, check_positive, refuse_non_finite
+from ._kernels import cross, dot
+from ._validation import as_array, check_positive, index_text, refuse_non_finite
 
 #: Default largest accepted :math:`\lVert R^T R - I \rVert_F`. A matrix built in float64 is
 #: orthogonal to about 1e-15; 1e-6 also accepts matrices printed with 7 significant digits.
@@ -91,11 +92,6 @@ def rotz(a):
     return _elementary_rotation(a, 2)
 
 
-def _dot(a, b):
-    """The dot product :math:`a^T b` of 3-vectors given entry by entry, ``(x, y, z)``."""
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-
 def _orthogonality_and_det_rows(R):
     r"""Kernel: :math:`\lVert R^T R - I \rVert_F` and :math:`\det R` of the matrices ``R[i][j]``.
 
@@ -103,21 +99,11 @@ def _orthogonality_and_det_rows(R):
     :math:`c_i \cdot c_j`; the determinant is the triple product :math:`c_0 \cdot (c_1 \times c_2)`.
     """
     c0, c1, c2 = ((R[0][j], R[1][j], R[2][j]) for j in range(3))
-    e00, e11, e22 = _dot(c0, c0) - 1.0, _dot(c1, c1) - 1.0, _dot(c2, c2) - 1.0
-    e01, e02, e12 = _dot(c0, c1), _dot(c0, c2), _dot(c1, c2)
+    e00, e11, e22 = dot(c0, c0) - 1.0, dot(c1, c1) - 1.0, dot(c2, c2) - 1.0
+    e01, e02, e12 = dot(c0, c1), dot(c0, c2), dot(c1, c2)
     off_diagonal = e01 * e01 + e02 * e02 + e12 * e12
     residual = sqrt(e00 * e00 + e11 * e11 + e22 * e22 + 2.0 * off_diagonal)
-    cross = (
-        c1[1] * c2[2] - c1[2] * c2[1],
-        c1[2] * c2[0] - c1[0] * c2[2],
-        c1[0] * c2[1] - c1[1] * c2[0],
-    )
-    return residual, _dot(c0, cross)
-
-
-def _index_text(batch_index: tuple[int, ...]) -> str:
-    """Say which matrix of a batch is meant ("" for a single matrix)."""
-    return f" at index {tuple(int(i) for i in batch_index)}" if batch_index else ""
+    return residual, dot(c0, cross(c1, c2))
 
 
 def _rotation_failure(R: np.ndarray, name: str, tol: float) -> str | None:
@@ -132,7 +118,7 @@ def _rotation_failure(R: np.ndarray, name: str, tol: float) -> str | None:
     if residual[worst] > tol:
         return (
             f"expected a rotation matrix (R^T R = I), got ||R^T R - I||_F = {residual[worst]:.3g}"
-            f" > tol = {tol:g}{_index_text(worst)} (det = {det[worst]:.6g})"
+            f" > tol = {tol:g}{index_text(worst)} (det = {det[worst]:.6g})"
         )
     reflections = det < 0
     if np.any(reflections):
@@ -140,7 +126,7 @@ def _rotation_failure(R: np.ndarray, name: str, tol: float) -> str | None:
         count = f" ({np.count_nonzero(reflections)} of {det.size})" if det.ndim else ""
         return (
             f"expected a rotation matrix (det R = +1), got det R = {det[first]:.6g}: "
-            f"a reflection{_index_text(first)}{count}"
+            f"a reflection{index_text(first)}{count}"
         )
     return None
 
@@ -236,8 +222,36 @@ def is_rotation_matrix(R, tol: float = ROTATION_TOL):
     """
     R = as_array(R, "R", (3, 3))
     tol = check_positive(tol, "tol")
-    residual, det = blockwise(_orthogonality_and_det_rows, [(R, 2)], [(), ()])
+    residual, det = rotation_residual(R)
     return (residual <= tol) & (det > 0)
+
+
+def rotation_residual(R):
+    r"""How far matrices are from rotations: :math:`\lVert R^T R - I \rVert_F` and
+    :math:`\det R`, the two numbers every check of slamcourse compares.
+
+    With the columns :math:`c_0, c_1, c_2` of ``R``, :math:`R^T R` has the entries
+    :math:`c_i \cdot c_j` and :math:`\det R = c_0 \cdot (c_1 \times c_2)`. A rotation has
+    residual 0 and determinant +1; one built in float64 has a residual of a few 1e-16.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Any finite real matrices.
+
+    Returns
+    -------
+    residual : numpy.ndarray, shape (...)
+        :math:`\lVert R^T R - I \rVert_F` (Frobenius norm), per matrix.
+    det : numpy.ndarray, shape (...)
+        :math:`\det R`, per matrix.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` does not have shape (..., 3, 3) or holds NaN or inf.
+    """
+    return blockwise(_orthogonality_and_det_rows, [(as_array(R, "R", (3, 3)), 2)], [(), ()])
 
 
 def project_to_rotation(M):

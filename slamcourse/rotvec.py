@@ -30,31 +30,17 @@ pi, where the skew part vanishes, the axis comes from the symmetric part
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from ._blocks import (
-    all_true,
-    arctan2,
-    blockwise,
-    copysign,
-    cos,
-    maximum,
-    reciprocal,
-    selection,
-    sin,
-    sqrt,
-    tan,
-    where,
-)
-from ._validation import as_array, largest_magnitude, refuse_non_finite
-from .rotation import ROTATION_TOL, _dot, as_rotation_matrix
+from . import _kernels
+from ._blocks import arctan2, blockwise, copysign, cos, selection, sin, sqrt, where
+from ._kernels import dot, quat_to_matrix, rotvec_to_scaled_quat, unit_and_norm
+from ._validation import as_array, index_text, largest_magnitude, refuse_non_finite
+from .rotation import ROTATION_TOL, as_rotation_matrix
 
-#: Below this quarter angle θ/4 (radians) ``tan(θ/4) / (θ/4)`` is taken from its Taylor series
-#: ``1 + (θ/4)²/3``; the first omitted term, ``2 (θ/4)⁴/15``, is below 2e-17 there, under the
-#: rounding of the terms kept. It also covers θ = 0 and θ² underflowing to 0.
-TAYLOR_THRESHOLD = 1e-4
+#: Below this quarter angle θ/4 (radians) the factor ``tan(θ/4) / (θ/2)`` of
+#: :func:`rotvec_to_matrix` comes from its Taylor series (see ``slamcourse._kernels``).
+TAYLOR_THRESHOLD = _kernels.TAYLOR_THRESHOLD
 
 #: Largest accepted component of a rotation vector: θ² must not overflow (at this size an angle
 #: in float64 has no digits left modulo 2π anyway).
@@ -64,101 +50,24 @@ MAX_ROTVEC_NORM = 1e150
 #: skew part ``2 sin θ n`` is too small to give the axis direction to full precision.
 SYMMETRIC_PART_COS = -0.5
 
-#: The lengths :math:`|x|` of 3-vectors between which :math:`x^T x` is computed as it stands:
-#: :math:`\sqrt{\text{smallest normal float64}}` (1.5e-154) and :math:`\sqrt{\text{largest
-#: float64}}` (1.3e154). Outside, :math:`x^T x` underflows or overflows.
-SQUARES_IN_RANGE = (math.sqrt(np.finfo(np.float64).tiny), math.sqrt(np.finfo(np.float64).max))
-
 #: The axis returned for the angle 0, where every axis describes the identity.
-DEFAULT_AXIS = np.array([1.0, 0.0, 0.0])
-_DEFAULT_AXIS = tuple(DEFAULT_AXIS.tolist())  # entry by entry, for the kernels
+DEFAULT_AXIS = np.array(_kernels.DEFAULT_AXIS)
 
 # The kernels (see slamcourse._blocks) take and return vectors entry by entry, ``(x, y, z)``,
 # and matrices as ``R[i][j]``; each entry is a column of rows (an array, or a float for one row).
 
 
-def _half_angle_to_matrix_rows(w, u):
-    r"""Kernel core: the rotation matrix of the quaternion :math:`[w, u]` divided by its
-    squared norm, and that norm :math:`|q|^2 = w^2 + |u|^2`.
-
-    .. math:: R = \big((w^2 - |u|^2)\, I + 2\, u u^T + 2 w\, u^\wedge\big) / (w^2 + |u|^2).
-
-    The diagonal is taken in the homogeneous form :math:`(w^2 + u_i^2 - u_j^2 - u_k^2) / |q|^2`
-    rather than :math:`1 - 2(u_j^2 + u_k^2) / |q|^2`: the same in exact arithmetic, but the
-    rounding of :math:`|q|^2` then scales the whole matrix alike instead of only its part away
-    from ``I``, and ``R`` stays orthogonal to 1e-15 at every angle.
-    """
-    x, y, z = u
-    ww, xx, yy, zz = w * w, x * x, y * y, z * z
-    a, b, c, d = ww + xx, yy + zz, ww - xx, yy - zz
-    norm2 = a + b
-    inv = reciprocal(norm2)  # a zero quaternion is refused by the caller afterwards
-    t = inv + inv  # 2 / |q|^2
-    xt, yt, zt = x * t, y * t, z * t
-    xy, xz, yz = x * yt, x * zt, y * zt  # 2 u_i u_j / |q|^2, the symmetric part
-    wx, wy, wz = w * xt, w * yt, w * zt  # 2 w u_l / |q|^2, the skew part
-    R = [
-        [(a - b) * inv, xy - wz, xz + wy],
-        [xy + wz, (c + d) * inv, yz - wx],
-        [xz - wy, yz + wx, (c - d) * inv],
-    ]
-    return R, norm2
-
-
-def _quarter_angle_quat(v):
-    r"""The quaternion of rotation vectors ``v`` as :math:`[w, u] / (1 + \tau^2)`, from
-    :math:`\tau = \tan(\theta/4)`: one tangent per row instead of a sine and a cosine.
-
-    The tangent half-angle identities :math:`\cos(\theta/2) = (1 - \tau^2) / (1 + \tau^2)`
-    and :math:`\sin(\theta/2) = 2\tau / (1 + \tau^2)` give
-
-    .. math:: q = [\cos(\theta/2),\; \sin(\theta/2)\, n] = [1 - \tau^2,\; 2\tau n] / (1 + \tau^2).
-
-    Returns :math:`w = (1 - \tau)(1 + \tau)`, :math:`u = 2\tau n = \kappa v` with
-    :math:`\kappa = 2\tau / \theta = \tan(\theta/4) / (\theta/2)`, and :math:`\tau`.
-    Below a quarter angle of ``TAYLOR_THRESHOLD`` :math:`\kappa` comes from its Taylor series
-    :math:`\tfrac{1}{2} + (\theta/4)^2 / 6 = \tfrac{1}{2} + \theta^2 / 96`, so no axis is
-    needed and ``v = 0`` gives ``[1, 0, 0, 0]`` exactly.
-    """
-    theta2 = _dot(v, v)
-    quarter = 0.25 * sqrt(theta2)
-    tau = tan(quarter)
-    closed_form = 0.5 * tau / maximum(quarter, TAYLOR_THRESHOLD)
-    kappa = where(quarter < TAYLOR_THRESHOLD, 0.5 + theta2 / 96.0, closed_form)
-    return (1.0 - tau) * (1.0 + tau), [kappa * c for c in v], tau
-
-
 def _rotvec_to_matrix_rows(v):
     """Kernel: Rodrigues' formula of rotation vectors ``v``, in the half angle."""
-    w, u, _ = _quarter_angle_quat(v)  # a multiple of the quaternion of v
-    return _half_angle_to_matrix_rows(w, u)[0]
-
-
-def _unit_and_norm(x):
-    r"""The vectors ``x`` as unit vectors and their lengths :math:`|x| = \sqrt{x^T x}`; a zero
-    vector gives (0, 0, 0) and 0.
-
-    Where the squares would underflow or overflow (:math:`|x|` outside
-    ``SQUARES_IN_RANGE``, rare) the vector is first divided by its largest component, row by
-    row, so that a rotation by 1e-300 rad keeps its angle and a unit axis.
-    """
-    length = sqrt(_dot(x, x))  # an overflow gives inf, caught by the test below
-    in_range = (length >= SQUARES_IN_RANGE[0]) & (length <= SQUARES_IN_RANGE[1])
-    scale = 1.0
-    if not all_true(in_range):
-        largest = maximum(maximum(abs(x[0]), abs(x[1])), abs(x[2]))
-        scale = where(in_range | (largest == 0.0), 1.0, largest)
-        x = [c / scale for c in x]
-        length = sqrt(_dot(x, x))
-    divisor = where(length > 0.0, length, 1.0)
-    return [c / divisor for c in x], scale * length
+    w, u, _ = rotvec_to_scaled_quat(v)  # a multiple of the quaternion of v
+    return quat_to_matrix([w, *u])[0]
 
 
 def _axis_angle_to_matrix_rows(axis, angle):
     """Kernel: Rodrigues' formula with the axis normalised (a zero axis gives the identity)."""
-    n, _ = _unit_and_norm(axis)
+    n, _ = unit_and_norm(axis)
     sin_h = sin(0.5 * angle)
-    return _half_angle_to_matrix_rows(cos(0.5 * angle), [sin_h * c for c in n])[0]
+    return quat_to_matrix([cos(0.5 * angle), *(sin_h * c for c in n)])[0]
 
 
 def _axis_from_symmetric_part(R, cos_t, w):
@@ -176,10 +85,10 @@ def _axis_from_symmetric_part(R, cos_t, w):
     pivot0 = selection((d0 >= d1) & (d0 >= d2))
     pivot1 = selection(d1 >= d2)  # (where not pivot0)
     col = [pivot0(d0, pivot1(s01, s02)), pivot0(s01, pivot1(d1, s12)), pivot0(s02, pivot1(s12, d2))]
-    toward_w = _dot(col, w)
+    toward_w = dot(col, w)
     first_nonzero = where(col[0] != 0.0, col[0], where(col[1] != 0.0, col[1], col[2]))
     sign = copysign(1.0, where(toward_w != 0.0, toward_w, first_nonzero))
-    length = sqrt(_dot(col, col))
+    length = sqrt(dot(col, col))
     scale = sign / where(length > 0.0, length, 1.0)
     return [c * scale for c in col]
 
@@ -193,11 +102,11 @@ def _matrix_to_axis_angle_rows(R):
     beyond.
     """
     w = [R[2][1] - R[1][2], R[0][2] - R[2][0], R[1][0] - R[0][1]]
-    n, two_sin = _unit_and_norm(w)
+    n, two_sin = unit_and_norm(w)
     two_cos = R[0][0] + R[1][1] + R[2][2] - 1.0
     angle = arctan2(two_sin, two_cos)
     has_axis = selection(two_sin > 0.0)
-    from_skew = [has_axis(c, d) for c, d in zip(n, _DEFAULT_AXIS, strict=True)]
+    from_skew = [has_axis(c, d) for c, d in zip(n, _kernels.DEFAULT_AXIS, strict=True)]
     near_pi = selection(two_cos < 2.0 * SYMMETRIC_PART_COS)
     from_sym = _axis_from_symmetric_part(R, 0.5 * two_cos, w)
     return [near_pi(a, b) for a, b in zip(from_sym, from_skew, strict=True)], angle
@@ -229,10 +138,9 @@ def as_axis_angle(axis, angle) -> tuple[np.ndarray, np.ndarray]:
     bad = zero_axis & (angle != 0.0)
     if np.any(bad):
         index = tuple(int(i) for i in np.argwhere(bad)[0])
-        at = f" (first at index {index})" if index else ""
         raise ValueError(
             f"axis: expected a non-zero axis for a non-zero angle, got a zero axis with angle "
-            f"{np.broadcast_to(angle, bad.shape)[index]:g}{at}"
+            f"{np.broadcast_to(angle, bad.shape)[index]:g}{index_text(index, first=True)}"
         )
     return axis, angle
 

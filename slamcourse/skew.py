@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_array, check_positive
+from ._validation import as_array, check_positive, index_text
 
 
 def hat(v):
@@ -37,12 +37,17 @@ def vee(M, tol=1e-12):
 
     .. math:: (M)^\vee = [M_{32}, M_{13}, M_{21}]^T
 
+    A matrix is accepted as skew-symmetric when :math:`\max |M + M^T| \le`
+    ``tol`` :math:`\cdot \max |M|`: the tolerance is relative to the matrix's size, so a
+    skew matrix of millimetres (entries 1e4) computed as ``R @ hat(w) @ R.T`` passes with its
+    rounding, while a tiny symmetric matrix (``1e-13 * ones((3, 3))``) is refused.
+
     Parameters
     ----------
     M : array_like, shape (..., 3, 3)
         Skew-symmetric matrices.
     tol : float, optional
-        Largest accepted ``max |M + M^T|``; a matrix further from skew-symmetric is refused.
+        Largest accepted :math:`\max |M + M^T| / \max |M|`, per matrix, default ``1e-12``.
 
     Returns
     -------
@@ -52,14 +57,30 @@ def vee(M, tol=1e-12):
     Raises
     ------
     ValueError
-        If ``M`` has the wrong shape, is not finite, or is not skew-symmetric within ``tol``.
+        If ``M`` has the wrong shape, is not finite, or a matrix is not skew-symmetric within
+        ``tol`` (the message gives the worst one, with its index in a batch).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from slamcourse import hat, vee
+    >>> vee([[0.0, -3.0, 2.0], [3.0, 0.0, -1.0], [-2.0, 1.0, 0.0]])
+    array([1., 2., 3.])
+    >>> vee(np.ones((3, 3)))
+    Traceback (most recent call last):
+    ...
+    ValueError: M: expected a skew-symmetric matrix, got max |M + M^T| = 2 > tol * max |M| = ...
     """
     M = as_array(M, "M", (3, 3))
     tol = check_positive(tol, "tol")
-    asym = np.abs(M + np.swapaxes(M, -1, -2)).max(initial=0.0)
-    if asym > tol:
+    asym = np.abs(M + np.swapaxes(M, -1, -2)).max(axis=(-2, -1), initial=0.0)
+    size = np.abs(M).max(axis=(-2, -1), initial=0.0)
+    excess = asym - tol * size
+    if np.any(excess > 0.0):
+        worst = np.unravel_index(np.argmax(excess), excess.shape)
         raise ValueError(
-            f"M: expected a skew-symmetric matrix, got max |M + M^T| = {asym:.3g} > tol = {tol:g}"
+            f"M: expected a skew-symmetric matrix, got max |M + M^T| = {asym[worst]:.3g} > "
+            f"tol * max |M| = {tol:g} * {size[worst]:.3g}{index_text(worst)}"
         )
     return 0.5 * np.stack(
         [M[..., 2, 1] - M[..., 1, 2], M[..., 0, 2] - M[..., 2, 0], M[..., 1, 0] - M[..., 0, 1]],

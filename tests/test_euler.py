@@ -7,6 +7,7 @@ import pytest
 from numpy.testing import assert_allclose, assert_array_equal
 from scipy.spatial.transform import Rotation
 
+import slamcourse as sc
 from slamcourse.euler import (
     LOCK_TOL,
     GimbalLockWarning,
@@ -224,3 +225,22 @@ def test_inputs_are_not_modified():
     matrix_to_euler_zyx(R)
     assert_array_equal(R, R0)
     assert_array_equal(angles, angles0)
+
+
+def test_return_lock_gives_the_flag_instead_of_the_warning():
+    pitch = np.array([0.1, PI / 2, -0.4, -PI / 2, PI / 2 - 1e-6])
+    R = euler_zyx_to_matrix(RNG.uniform(-PI, PI, 5), pitch, RNG.uniform(-PI, PI, 5))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no GimbalLockWarning with return_lock
+        y, p, r, locked = matrix_to_euler_zyx(R, return_lock=True)
+        qy, qp, qr, qlocked = sc.quat_to_euler_zyx(sc.matrix_to_quat(R), return_lock=True)
+    assert locked.dtype == bool and locked.tolist() == [False, True, False, True, False]
+    assert qlocked.tolist() == locked.tolist()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", GimbalLockWarning)
+        for angles, plain in [((y, p, r), matrix_to_euler_zyx(R)),
+                              ((qy, qp, qr), sc.quat_to_euler_zyx(sc.matrix_to_quat(R)))]:
+            for a, b in zip(angles, plain, strict=True):
+                assert_array_equal(a, b)
+    one = matrix_to_euler_zyx(R[1], return_lock=True)
+    assert len(one) == 4 and one[3] == np.True_ and np.ndim(one[3]) == 0

@@ -1,6 +1,7 @@
 """Unit tests of slamcourse.rotation: elementary rotations, the SO(3) test, the projection."""
 
 import re
+import warnings
 
 import numpy as np
 import pytest
@@ -8,6 +9,7 @@ from numpy.testing import assert_allclose, assert_array_equal
 from scipy.linalg import polar
 from scipy.spatial.transform import Rotation
 
+import slamcourse as sc
 from slamcourse.rotation import (
     as_rotation_matrix,
     check_rotation_matrix,
@@ -252,3 +254,42 @@ def test_project_to_rotation_refuses_bad_input():
         project_to_rotation(np.eye(2))
     with pytest.raises(ValueError, match="M: expected finite values"):
         project_to_rotation(np.full((3, 3), np.nan))
+
+
+def test_rotation_residual_is_the_frobenius_norm_and_the_determinant():
+    rng = np.random.default_rng(11)
+    M = rng.normal(size=(5, 3, 3))
+    residual, det = sc.rotation_residual(M)
+    expected = np.linalg.norm(np.swapaxes(M, -1, -2) @ M - np.eye(3), axis=(-2, -1))
+    np.testing.assert_allclose(residual, expected, rtol=1e-13)
+    np.testing.assert_allclose(det, np.linalg.det(M), rtol=1e-13)
+    residual, det = sc.rotation_residual(sc.rotz(0.3))
+    assert residual < 1e-15 and abs(det - 1.0) < 1e-15 and np.ndim(residual) == 0
+    residual, det = sc.rotation_residual(np.diag([1.0, 1.0, -1.0]))
+    assert residual == 0.0 and det == -1.0
+
+
+def test_rotation_residual_refuses_bad_input():
+    with pytest.raises(ValueError, match=r"R: expected shape \(\.\.\., 3, 3\), got \(3,\)"):
+        sc.rotation_residual(np.zeros(3))
+    with pytest.raises(ValueError, match=r"R: expected finite values, got 1 non-finite"):
+        sc.rotation_residual(np.diag([1.0, np.nan, 1.0]))
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda z: sc.rotvec_to_matrix(z),
+        lambda z: sc.check_rotation_matrix(np.diag(z)),
+        lambda z: sc.quat_to_matrix(np.append(z, 1.0)),
+        lambda z: sc.rotx(z[0]),
+        lambda z: sc.euler_zyx_to_matrix(*z),
+    ],
+)
+def test_complex_input_is_refused_not_cut_to_its_real_part(call):
+    z = np.array([1 + 2j, 0, 0])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no ComplexWarning: a ValueError before any conversion
+        with pytest.raises(ValueError, match=r"expected real numbers, got complex128 values "
+                           r"\(largest \|imaginary part\| 2\)"):
+            call(z)

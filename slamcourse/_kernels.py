@@ -1,0 +1,168 @@
+r"""Kernel helpers that more than one representation module uses (see :mod:`slamcourse._blocks`).
+
+Each takes and returns its vectors entry by entry, ``(x, y, z)``, matrices as ``R[i][j]`` and
+quaternions as ``[w, x, y, z]``; every entry is a column of rows (an array for a batch, a float
+for one row). The representation modules import these, never each other's private names.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._blocks import (
+    all_true,
+    arctan2,
+    copysign,
+    maximum,
+    reciprocal,
+    selection,
+    sqrt,
+    tan,
+    where,
+)
+
+#: The lengths :math:`|x|` of vectors between which :math:`x^T x` is computed as it stands:
+#: :math:`\sqrt{\text{smallest normal float64}}` (1.5e-154) and :math:`\sqrt{\text{largest
+#: float64}}` (1.3e154). Outside, :math:`x^T x` underflows or overflows.
+SQUARES_IN_RANGE = (math.sqrt(np.finfo(np.float64).tiny), math.sqrt(np.finfo(np.float64).max))
+
+#: The axis returned for the angle 0, where every axis describes the identity.
+DEFAULT_AXIS = (1.0, 0.0, 0.0)
+
+#: Below this quarter angle θ/4 (radians) ``tan(θ/4) / (θ/4)`` is taken from its Taylor series
+#: ``1 + (θ/4)²/3``; the first omitted term, ``2 (θ/4)⁴/15``, is below 2e-17 there, under the
+#: rounding of the terms kept. It also covers θ = 0 and θ² underflowing to 0.
+TAYLOR_THRESHOLD = 1e-4
+
+
+def dot(a, b):
+    """The dot product :math:`a^T b` of 3-vectors."""
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def cross(a, b):
+    r"""The cross product :math:`a \times b = a^\wedge b` of 3-vectors."""
+    ax, ay, az = a
+    bx, by, bz = b
+    return [ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx]
+
+
+def squared_norm(q):
+    """:math:`|q|^2 = w^2 + x^2 + y^2 + z^2` of quaternions."""
+    w, x, y, z = q
+    return w * w + x * x + y * y + z * z
+
+
+def unit_and_norm(x):
+    r"""The vectors ``x`` as unit vectors and their lengths :math:`|x| = \sqrt{x^T x}`; a zero
+    vector gives (0, 0, 0) and 0.
+
+    Where the squares would underflow or overflow (:math:`|x|` outside
+    ``SQUARES_IN_RANGE``, rare) the vector is first divided by its largest component, row by
+    row, so that a rotation by 1e-300 rad keeps its angle and a unit axis (the plain formula
+    gives the angle 0 there: an error of 100 %).
+    """
+    length = sqrt(dot(x, x))  # an overflow gives inf, caught by the test below
+    in_range = (length >= SQUARES_IN_RANGE[0]) & (length <= SQUARES_IN_RANGE[1])
+    scale = 1.0
+    if not all_true(in_range):
+        largest = maximum(maximum(abs(x[0]), abs(x[1])), abs(x[2]))
+        scale = where(in_range | (largest == 0.0), 1.0, largest)
+        x = [c / scale for c in x]
+        length = sqrt(dot(x, x))
+    divisor = where(length > 0.0, length, 1.0)
+    return [c / divisor for c in x], scale * length
+
+
+def first_component_positive(q):
+    """Of ``q`` and ``-q`` (the same rotation), row by row, the one whose first non-zero
+    component is positive: the one with ``w > 0``, and when ``w = 0`` (an angle of exactly pi)
+    the one whose axis has its first non-zero component positive."""
+    w, x, y, z = q
+    first = w
+    if not all_true(w != 0.0):  # some w = 0 exactly: those rows are decided by their axis
+        first = where(w != 0.0, w, where(x != 0.0, x, where(y != 0.0, y, z)))
+    sign = copysign(1.0, first)
+    return [sign * c + 0.0 for c in q]  # + 0.0: a flipped 0 is 0, not -0 (printed as -0.)
+
+
+def quat_to_matrix(q):
+    r"""The rotation matrix of the quaternions :math:`q = [w, u]` divided by their squared
+    norm, and that norm :math:`|q|^2 = w^2 + |u|^2`: Rodrigues' formula in the half angle,
+
+    .. math:: R = \big((w^2 - |u|^2)\, I + 2\, u u^T + 2 w\, u^\wedge\big) / (w^2 + |u|^2).
+
+    The diagonal is taken in the homogeneous form :math:`(w^2 + u_i^2 - u_j^2 - u_k^2) / |q|^2`
+    rather than :math:`1 - 2(u_j^2 + u_k^2) / |q|^2`: the same in exact arithmetic, but the
+    rounding of :math:`|q|^2` then scales the whole matrix alike instead of only its part away
+    from ``I``, and ``R`` stays orthogonal to 1e-15 at every angle (the other form gives up to
+    about 4e-16 more, measured in ``tests/test_properties.py``'s orthogonality sweep).
+    """
+    w, (x, y, z) = q[0], q[1:]
+    ww, xx, yy, zz = w * w, x * x, y * y, z * z
+    a, b, c, d = ww + xx, yy + zz, ww - xx, yy - zz
+    norm2 = a + b
+    inv = reciprocal(norm2)  # a zero quaternion is refused by the caller afterwards
+    t = inv + inv  # 2 / |q|^2
+    xt, yt, zt = x * t, y * t, z * t
+    xy, xz, yz = x * yt, x * zt, y * zt  # 2 u_i u_j / |q|^2, the symmetric part
+    wx, wy, wz = w * xt, w * yt, w * zt  # 2 w u_l / |q|^2, the skew part
+    R = [
+        [(a - b) * inv, xy - wz, xz + wy],  # (w^2 + x^2 - y^2 - z^2) / |q|^2
+        [xy + wz, (c + d) * inv, yz - wx],
+        [xz - wy, yz + wx, (c - d) * inv],
+    ]
+    return R, norm2
+
+
+def rotvec_to_scaled_quat(v):
+    r"""The quaternion of rotation vectors ``v`` times :math:`1 + \tau^2`, from
+    :math:`\tau = \tan(\theta/4)`: one tangent per row instead of a sine and a cosine.
+
+    The tangent half-angle identities :math:`\cos(\theta/2) = (1 - \tau^2) / (1 + \tau^2)`
+    and :math:`\sin(\theta/2) = 2\tau / (1 + \tau^2)` give
+
+    .. math:: q = [\cos(\theta/2),\; \sin(\theta/2)\, n] = [1 - \tau^2,\; 2\tau n] / (1 + \tau^2).
+
+    Returns :math:`w = (1 - \tau)(1 + \tau)`, :math:`u = 2\tau n = \kappa v` with
+    :math:`\kappa = 2\tau / \theta = \tan(\theta/4) / (\theta/2)`, and :math:`\tau`.
+    Below a quarter angle of ``TAYLOR_THRESHOLD`` :math:`\kappa` comes from its Taylor series
+    :math:`\tfrac{1}{2} + (\theta/4)^2 / 6 = \tfrac{1}{2} + \theta^2 / 96`, so no axis is
+    needed and ``v = 0`` gives ``[1, 0, 0, 0]`` exactly.
+    """
+    theta2 = dot(v, v)
+    quarter = 0.25 * sqrt(theta2)
+    tau = tan(quarter)
+    closed_form = 0.5 * tau / maximum(quarter, TAYLOR_THRESHOLD)
+    kappa = where(quarter < TAYLOR_THRESHOLD, 0.5 + theta2 / 96.0, closed_form)
+    return (1.0 - tau) * (1.0 + tau), [kappa * c for c in v], tau
+
+
+def _without_minus_pi(angle):
+    """Map -pi (what ``atan2(-0.0, x < 0)`` returns) to +pi, so angles lie in (-pi, pi]."""
+    return where(angle == -math.pi, math.pi, angle)
+
+
+def matrix_to_euler_zyx(R, lock_tol):
+    r"""(yaw, pitch, roll, locked) of rotation matrices ``R[i][j]``, Z-Y-X.
+
+    Away from the lock: :math:`c_p = \sqrt{R_{00}^2 + R_{10}^2}`,
+    :math:`p = \operatorname{atan2}(-R_{20}, c_p)`, :math:`y = \operatorname{atan2}(R_{10}, R_{00})`
+    (so :math:`c_y = R_{00} / c_p`, :math:`s_y = R_{10} / c_p`), and roll from what is left,
+    :math:`R_z(y)^T R = R_y(p) R_x(r)`, whose entries (1, 1) and (1, 2) are :math:`c_r` and
+    :math:`-s_r`: :math:`r = \mathrm{atan2}(s_y R_{02} - c_y R_{12}, c_y R_{11} - s_y R_{01})`,
+    evaluated as :math:`\mathrm{atan2}(R_{10} R_{02} - R_{00} R_{12}, R_{00} R_{11} -
+    R_{10} R_{01})`: both arguments times :math:`c_p > 0`, which leaves the angle unchanged.
+    At the lock (:math:`c_p <` ``lock_tol``): :math:`r = 0`, :math:`p = \pm\pi/2` (the sign of
+    :math:`-R_{20}`) and :math:`y = \operatorname{atan2}(-R_{01}, R_{11})`.
+    """
+    (r00, r01, r02), (r10, r11, r12), (r20, _, _) = R
+    cos_pitch = sqrt(r00 * r00 + r10 * r10)
+    locked = cos_pitch < lock_tol
+    at_lock = selection(locked)
+    yaw = arctan2(at_lock(-r01, r10), at_lock(r11, r00))
+    pitch = at_lock(copysign(0.5 * math.pi, -r20), arctan2(-r20, cos_pitch))
+    roll = at_lock(0.0, arctan2(r10 * r02 - r00 * r12, r00 * r11 - r10 * r01))
+    return _without_minus_pi(yaw), pitch, _without_minus_pi(roll), locked
