@@ -34,16 +34,15 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-#: Rows per block. About 8k rows keeps a kernel's temporaries (a few dozen arrays of n floats)
-#: within a typical 1-2 MiB L2 cache; measured in ``benchmarks/bench_rotations.py``.
-BLOCK_ROWS = 8192
+#: Rows per block. A batch of up to this many rows is one block, on whole-array views. 2048
+#: rows keep a kernel's temporaries (a few dozen arrays of 16 KiB) in the L2 cache and, being
+#: small, reused by malloc from one block to the next and one call to the next: with 8192 rows
+#: glibc hands the freed 64 KiB temporaries back to the OS after every call and the next call
+#: takes about 500 page faults of 3-5 µs each (measured at N = 1e4 in benchmarks/RESULTS.md).
+BLOCK_ROWS = 2048
 
 
 # --- element-wise functions for kernels: a column is an array (a block) or a float (one row) --
-
-
-#: From this many rows on, :func:`where` selects bits with a mask instead of ``numpy.where``.
-BIT_SELECT_ROWS = 4096
 
 
 def _same_shape(value, condition: np.ndarray) -> bool:
@@ -52,36 +51,24 @@ def _same_shape(value, condition: np.ndarray) -> bool:
 
 
 def selection(condition):
-    r"""The function ``select(a, b)``: ``a`` where ``condition`` holds, else ``b``; for one row
-    ``a if condition else b``. For a condition that selects several columns: the work that
-    depends on the condition alone is done once.
+    """The function ``select(a, b)``: ``a`` where ``condition`` holds, else ``b``; for one row
+    ``a if condition else b``. For a condition that selects several columns.
 
     Both operands are evaluated: guard a division by selecting a safe divisor. A condition that
-    holds nowhere (or everywhere) gives ``b`` (or ``a``) itself. For arrays of
-    ``BIT_SELECT_ROWS`` rows or more the float64 bits are selected with a mask ``m``,
-    :math:`b \oplus ((a \oplus b) \wedge m)`: the same result as ``numpy.where``, which branches
-    on every element, and on long arrays with a condition that changes unpredictably from row to
-    row (which diagonal entry is the largest) mispredicts half of them and is 2-3x slower.
+    holds nowhere (or everywhere) gives ``b`` (or ``a``) itself, with no pass over the rows: the
+    usual case of a guard (a Taylor branch, the gimbal lock, an angle of exactly pi).
     """
     if not isinstance(condition, np.ndarray):
         return lambda a, b: a if condition else b
     anywhere = bool(condition.any())
     everywhere = anywhere and bool(condition.all())
-    mask = None
-    if anywhere and not everywhere and condition.size >= BIT_SELECT_ROWS:
-        mask = condition.astype(np.int64)
-        np.negative(mask, out=mask)  # all 64 bits set where the condition holds
 
     def select(a, b):
         if not anywhere and _same_shape(b, condition):
-            return b  # holds nowhere: the usual case of a guard (Taylor branch, gimbal lock)
+            return b
         if everywhere and _same_shape(a, condition):
             return a
-        if mask is None:
-            return np.where(condition, a, b)
-        a_bits = np.asarray(a, dtype=np.float64).view(np.int64)
-        b_bits = np.asarray(b, dtype=np.float64).view(np.int64)
-        return (b_bits ^ ((a_bits ^ b_bits) & mask)).view(np.float64)
+        return np.where(condition, a, b)
 
     return select
 
@@ -179,20 +166,27 @@ def _as_rows(a: np.ndarray, k: int, batch: tuple[int, ...], n: int) -> np.ndarra
     return a.reshape((n,) + trailing)
 
 
+def _columns(out: np.ndarray, trailing: tuple[int, ...]) -> list[np.ndarray]:
+    """The columns ``out[:, i, j, ...]`` of an output (n, *trailing), one per entry, in the
+    order of ``itertools.product`` over the trailing axes."""
+    entry_major = _rows_last(out)
+    return [_entry(entry_major, index) for index in itertools.product(*map(range, trailing))]
+
+
 def _blocks_of_rows(kernel, inputs, batch, outs_trailing, single):
     """Run ``kernel`` over ``BLOCK_ROWS`` rows at a time, writing into preallocated outputs."""
     n = math.prod(batch)
-    rows = [_as_rows(a, k, batch, n) for a, k in inputs]
+    rows = [_rows_last(_as_rows(a, k, batch, n)) for a, k in inputs]  # [i, j][rows]
     outs = [np.empty((n,) + t) for t in outs_trailing]
-    entry_major = [_rows_last(o) for o in outs]  # out[rows, i, j] as [i, j][rows]
+    columns = [_columns(o, t) for o, t in zip(outs, outs_trailing, strict=True)]
     with np.errstate(all="ignore"):  # rows the caller refuses afterwards may give inf or NaN
         for start in range(0, n, BLOCK_ROWS):
-            stop = min(start + BLOCK_ROWS, n)
-            results = kernel(*(_rows_last(r[start:stop]) for r in rows))
-            results = (results,) if single else results
-            for out, result, t in zip(entry_major, results, outs_trailing, strict=True):
-                for index in itertools.product(*map(range, t)):
-                    out[index][start:stop] = _entry(result, index)
+            block = slice(start, start + BLOCK_ROWS)
+            results = kernel(*(r if n <= BLOCK_ROWS else r[..., block] for r in rows))
+            for cols, result, t in zip(columns, (results,) if single else results, outs_trailing,
+                                       strict=True):
+                for col, index in zip(cols, itertools.product(*map(range, t)), strict=True):
+                    col[block] = _entry(result, index)
     return tuple(o.reshape(batch + t)[()] for o, t in zip(outs, outs_trailing, strict=True))
 
 

@@ -15,11 +15,12 @@ from ._blocks import (
     all_true,
     arctan2,
     copysign,
+    cos,
     maximum,
     reciprocal,
     selection,
+    sin,
     sqrt,
-    tan,
     where,
 )
 
@@ -31,8 +32,8 @@ SQUARES_IN_RANGE = (math.sqrt(np.finfo(np.float64).tiny), math.sqrt(np.finfo(np.
 #: The axis returned for the angle 0, where every axis describes the identity.
 DEFAULT_AXIS = (1.0, 0.0, 0.0)
 
-#: Below this quarter angle θ/4 (radians) ``tan(θ/4) / (θ/4)`` is taken from its Taylor series
-#: ``1 + (θ/4)²/3``; the first omitted term, ``2 (θ/4)⁴/15``, is below 2e-17 there, under the
+#: Below this half angle θ/2 (radians) ``sin(θ/2) / (θ/2)`` is taken from its Taylor series
+#: ``1 - (θ/2)²/6``; the first omitted term, ``(θ/2)⁴/120``, is below 1e-18 there, under the
 #: rounding of the terms kept. It also covers θ = 0 and θ² underflowing to 0.
 TAYLOR_THRESHOLD = 1e-4
 
@@ -117,27 +118,23 @@ def quat_to_matrix(q):
     return R, norm2
 
 
-def rotvec_to_scaled_quat(v):
-    r"""The quaternion of rotation vectors ``v`` times :math:`1 + \tau^2`, from
-    :math:`\tau = \tan(\theta/4)`: one tangent per row instead of a sine and a cosine.
+def rotvec_to_quat(v):
+    r"""The unit quaternion of rotation vectors ``v = θ n``; with the half angle
+    :math:`h = \theta/2`,
 
-    The tangent half-angle identities :math:`\cos(\theta/2) = (1 - \tau^2) / (1 + \tau^2)`
-    and :math:`\sin(\theta/2) = 2\tau / (1 + \tau^2)` give
+    .. math:: q = [\cos h,\; \sin h\, n] = [\cos h,\; \kappa v], \qquad
+              \kappa = \frac{\sin h}{\theta} = \frac{\sin h}{2h}.
 
-    .. math:: q = [\cos(\theta/2),\; \sin(\theta/2)\, n] = [1 - \tau^2,\; 2\tau n] / (1 + \tau^2).
-
-    Returns :math:`w = (1 - \tau)(1 + \tau)`, :math:`u = 2\tau n = \kappa v` with
-    :math:`\kappa = 2\tau / \theta = \tan(\theta/4) / (\theta/2)`, and :math:`\tau`.
-    Below a quarter angle of ``TAYLOR_THRESHOLD`` :math:`\kappa` comes from its Taylor series
-    :math:`\tfrac{1}{2} + (\theta/4)^2 / 6 = \tfrac{1}{2} + \theta^2 / 96`, so no axis is
-    needed and ``v = 0`` gives ``[1, 0, 0, 0]`` exactly.
+    Written in ``v`` it needs no axis. Below a half angle of ``TAYLOR_THRESHOLD``,
+    :math:`\kappa` comes from its Taylor series :math:`\tfrac{1}{2}(1 - h^2/6) = \tfrac{1}{2} -
+    \theta^2/48`, so ``v = 0`` gives ``[1, 0, 0, 0]`` exactly and a θ whose square
+    underflows still gives :math:`u = v/2` (the closed form would divide 0 by 0).
     """
     theta2 = dot(v, v)
-    quarter = 0.25 * sqrt(theta2)
-    tau = tan(quarter)
-    closed_form = 0.5 * tau / maximum(quarter, TAYLOR_THRESHOLD)
-    kappa = where(quarter < TAYLOR_THRESHOLD, 0.5 + theta2 / 96.0, closed_form)
-    return (1.0 - tau) * (1.0 + tau), [kappa * c for c in v], tau
+    half = 0.5 * sqrt(theta2)
+    closed_form = 0.5 * sin(half) / maximum(half, TAYLOR_THRESHOLD)
+    kappa = where(half < TAYLOR_THRESHOLD, 0.5 - theta2 / 48.0, closed_form)
+    return [cos(half), *(kappa * c for c in v)]
 
 
 def _without_minus_pi(angle):

@@ -52,6 +52,19 @@ def largest_magnitude(arr: np.ndarray) -> float:
     return float(np.maximum(arr.max(initial=0.0), 0.0 - arr.min(initial=0.0)))
 
 
+def all_within(values, low: float = -math.inf, high: float = math.inf) -> bool:
+    """Whether every value is in ``[low, high]`` (False if one is NaN): two reductions for an
+    array, no pass that builds an array of booleans; Python comparisons for one value.
+
+    >>> all_within(np.array([0.5, 2.0]), high=2.0), all_within(np.float64("nan"))
+    (True, False)
+    """
+    if np.ndim(values) == 0:
+        return bool(low <= values <= high)
+    smallest, largest = np.min(values, initial=math.inf), np.max(values, initial=-math.inf)
+    return bool(smallest >= low and largest <= high)
+
+
 def as_array(value, name: str, trailing: tuple[int, ...] = (), finite: bool = True) -> np.ndarray:
     """Return ``value`` as a float64 array with the given trailing shape, all values finite.
 

@@ -30,19 +30,19 @@ from functools import partial
 import numpy as np
 
 from . import _kernels
-from ._blocks import all_true, arctan2, blockwise, cos, maximum, reciprocal, selection, sin, sqrt
+from ._blocks import arctan2, blockwise, cos, maximum, reciprocal, selection, sin, sqrt
 from ._kernels import (
     SQUARES_IN_RANGE,
     cross,
     dot,
     first_component_positive,
-    rotvec_to_scaled_quat,
     squared_norm,
     unit_and_norm,
 )
 from ._kernels import matrix_to_euler_zyx as _matrix_to_euler_zyx_rows
 from ._kernels import quat_to_matrix as _quat_to_matrix_rows
-from ._validation import as_array, check_positive, index_text, refuse_non_finite
+from ._kernels import rotvec_to_quat as _rotvec_to_quat_rows
+from ._validation import all_within, as_array, check_positive, index_text, refuse_non_finite
 from .euler import LOCK_TOL, lock_result
 from .rotation import ROTATION_TOL, as_rotation_matrix
 from .rotvec import as_axis_angle, as_rotvec
@@ -77,10 +77,11 @@ def _check_norms(q, n2, name: str, allow_zero: bool = False):
     out of range (see :func:`_as_quat`); return quietly if there is none. ``n2`` may have the
     batch shape of ``q`` broadcast with other inputs. A NaN or inf in ``q`` gives a NaN or inf
     ``n2``, out of range too: it raises the ``ValueError`` of ``refuse_non_finite``."""
-    inside = (n2 >= (0.0 if allow_zero else _MIN_NORM2)) & (n2 <= _MAX_NORM2)
-    if all_true(inside):
+    smallest = 0.0 if allow_zero else _MIN_NORM2
+    if all_within(n2, smallest, _MAX_NORM2):
         return
     refuse_non_finite(q, name)
+    inside = (n2 >= smallest) & (n2 <= _MAX_NORM2)
     index = tuple(int(i) for i in np.argwhere(~inside)[0])
     at = index_text(index)
     norm = math.hypot(*np.broadcast_to(q, np.shape(n2) + (4,))[index])
@@ -144,16 +145,6 @@ def _quat_to_rotvec_rows(q):
     r"""Kernel: :math:`\theta n` from :func:`_quat_to_axis_angle_rows` (0 at θ = 0)."""
     axis, angle = _quat_to_axis_angle_rows(q)
     return [angle * c for c in axis]
-
-
-def _rotvec_to_quat_rows(v):
-    r"""Kernel: :math:`q = [\cos(\theta/2),\; \frac{\sin(\theta/2)}{\theta} v]` with
-    :math:`\theta = |v|`, from :math:`\tau = \tan(\theta/4)` as in Rodrigues' formula (see
-    :mod:`slamcourse.rotvec`): :math:`q = [1 - \tau^2,\; \frac{2\tau}{\theta} v]
-    / (1 + \tau^2)`."""
-    w, u, tau = rotvec_to_scaled_quat(v)
-    scale = 1.0 + tau * tau
-    return [w / scale, *(c / scale for c in u)]
 
 
 def _axis_angle_to_quat_rows(axis, angle):
@@ -466,14 +457,13 @@ def rotvec_to_quat(v):
     r"""Unit quaternion of rotation vectors ``v = θ n``:
     :math:`q = [\cos(\theta/2),\; \tfrac{\sin(\theta/2)}{\theta}\, v]`, :math:`\theta = |v|`.
 
-    It is computed from one tangent, :math:`\tau = \tan(\theta/4)`: the tangent half-angle
-    identities give :math:`q = [1 - \tau^2,\; \kappa v] / (1 + \tau^2)` with
-    :math:`\kappa = 2\tau/\theta`. Written in ``v`` rather than ``n`` there is no axis to
-    normalise; below a quarter angle of ``slamcourse.rotvec.TAYLOR_THRESHOLD`` = 1e-4 rad the
-    factor :math:`\kappa` comes from its Taylor series :math:`\tfrac{1}{2} + (\theta/4)^2/6`,
-    so ``v = 0`` gives ``[1, 0, 0, 0]`` exactly and tiny vectors are accurate to rounding. This
-    is the quaternion of :func:`slamcourse.rotvec_to_matrix` (one kernel for both). Vectors
-    longer than pi give ``w < 0`` (not flipped).
+    Written in ``v`` rather than ``n`` there is no axis to normalise; below a half angle of
+    ``slamcourse.rotvec.TAYLOR_THRESHOLD`` = 1e-4 rad the factor
+    :math:`\kappa = \sin(\theta/2)/\theta` comes from its Taylor series
+    :math:`\tfrac{1}{2} - \theta^2/48`, so ``v = 0`` gives ``[1, 0, 0, 0]`` exactly and tiny
+    vectors are accurate to rounding. This is the quaternion of
+    :func:`slamcourse.rotvec_to_matrix` (one kernel for both). Vectors longer than pi give
+    ``w < 0`` (not flipped).
 
     Parameters
     ----------

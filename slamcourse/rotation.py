@@ -13,13 +13,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._blocks import all_true, blockwise, sqrt
+from ._blocks import blockwise, sqrt
 from ._kernels import cross, dot
-from ._validation import as_array, check_positive, index_text, refuse_non_finite
+from ._validation import all_within, as_array, check_positive, index_text, refuse_non_finite
 
 #: Default largest accepted :math:`\lVert R^T R - I \rVert_F`. A matrix built in float64 is
 #: orthogonal to about 1e-15; 1e-6 also accepts matrices printed with 7 significant digits.
 ROTATION_TOL = 1e-6
+
+_SMALLEST_POSITIVE = float(np.nextafter(0.0, 1.0))  # det > 0 is det >= this
 
 
 def _elementary_rotation(angle, axis: int) -> np.ndarray:
@@ -110,8 +112,8 @@ def _rotation_failure(R: np.ndarray, name: str, tol: float) -> str | None:
     """The reason the worst matrix of ``R`` is not a rotation within ``tol``, or None if all are.
     A NaN or inf fails both tests: it raises the ``ValueError`` of ``refuse_non_finite``."""
     residual, det = blockwise(_orthogonality_and_det_rows, [(R, 2)], [(), ()])
-    if all_true(residual <= tol) and all_true(det > 0):  # the common case, in two passes
-        return None
+    if all_within(residual, high=tol) and all_within(det, low=_SMALLEST_POSITIVE):
+        return None  # the common case, in two reductions (a NaN fails both)
     refuse_non_finite(R, name)
     residual, det = np.asarray(residual), np.asarray(det)
     worst = np.unravel_index(np.argmax(residual), residual.shape)

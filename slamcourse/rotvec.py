@@ -14,12 +14,8 @@ turn it into
 
 which has no cancellation near θ = 0 and, because of the division by :math:`w^2 + |u|^2`
 (= 1), is a rotation for any rounded ``(w, u)``: the produced matrices are orthogonal to
-rounding. That division also means ``(w, u)`` is needed only up to a common factor, and one
-tangent gives it: with :math:`\tau = \tan(\theta/4)`, the tangent half-angle identities
-:math:`\cos(\theta/2) = (1 - \tau^2)/(1 + \tau^2)` and :math:`\sin(\theta/2) = 2\tau/(1 + \tau^2)`
-make ``(w, u)`` proportional to :math:`(1 - \tau^2,\; 2\tau n)`. One ``tan`` per rotation costs
-less than a ``sin`` and a ``cos`` (on x86-64 with AVX-512 numpy's ``tan`` is even vectorised and
-its ``sin`` and ``cos`` are not), and is as accurate.
+rounding. ``(w, u)`` is the unit quaternion of the rotation, so the same kernel gives
+:func:`slamcourse.quat_to_matrix`.
 
 Back from the matrix: :math:`\operatorname{tr} R = 1 + 2\cos\theta` and
 :math:`(R - R^T)^\vee = 2 \sin\theta\, n`. The textbook :math:`\theta = \arccos((\operatorname{tr}
@@ -34,11 +30,11 @@ import numpy as np
 
 from . import _kernels
 from ._blocks import arctan2, blockwise, copysign, cos, selection, sin, sqrt, where
-from ._kernels import dot, quat_to_matrix, rotvec_to_scaled_quat, unit_and_norm
+from ._kernels import dot, quat_to_matrix, rotvec_to_quat, unit_and_norm
 from ._validation import as_array, index_text, largest_magnitude, refuse_non_finite
 from .rotation import ROTATION_TOL, as_rotation_matrix
 
-#: Below this quarter angle θ/4 (radians) the factor ``tan(θ/4) / (θ/2)`` of
+#: Below this half angle θ/2 (radians) the factor ``sin(θ/2) / θ`` of
 #: :func:`rotvec_to_matrix` comes from its Taylor series (see ``slamcourse._kernels``).
 TAYLOR_THRESHOLD = _kernels.TAYLOR_THRESHOLD
 
@@ -59,8 +55,7 @@ DEFAULT_AXIS = np.array(_kernels.DEFAULT_AXIS)
 
 def _rotvec_to_matrix_rows(v):
     """Kernel: Rodrigues' formula of rotation vectors ``v``, in the half angle."""
-    w, u, _ = rotvec_to_scaled_quat(v)  # a multiple of the quaternion of v
-    return quat_to_matrix([w, *u])[0]
+    return quat_to_matrix(rotvec_to_quat(v))[0]
 
 
 def _axis_angle_to_matrix_rows(axis, angle):
@@ -153,13 +148,12 @@ def rotvec_to_matrix(v):
           = (w^2 - |u|^2)\, I + 2\, u u^T + 2 w\, u^\wedge,
 
     with :math:`\theta = \lVert v \rVert`, :math:`w = \cos(\theta/2)` and
-    :math:`u = \sin(\theta/2)\, n`, the result divided by :math:`w^2 + |u|^2` (so it is
-    orthogonal to rounding), and ``(w, u)`` taken as :math:`(1 - \tau^2,\; \kappa v)` with
-    :math:`\tau = \tan(\theta/4)` and :math:`\kappa = 2\tau / \theta` (the half-angle form, see
-    the module docstring). Written in ``v`` the formula needs no axis and is smooth at θ = 0:
-    below ``TAYLOR_THRESHOLD`` = 1e-4 rad (quarter angle) :math:`\kappa = \tfrac{1}{2} +
-    (\theta/4)^2 / 6` from its Taylor series, so ``v = 0`` gives the identity exactly and tiny
-    vectors are accurate to rounding.
+    :math:`u = \sin(\theta/2)\, n = \kappa v`, :math:`\kappa = \sin(\theta/2) / \theta`, the
+    result divided by :math:`w^2 + |u|^2` (so it is orthogonal to rounding; see the module
+    docstring). Written in ``v`` the formula needs no axis and is smooth at θ = 0: below
+    ``TAYLOR_THRESHOLD`` = 1e-4 rad (half angle) :math:`\kappa = \tfrac{1}{2} - \theta^2 / 48`
+    from its Taylor series, so ``v = 0`` gives the identity exactly and tiny vectors are
+    accurate to rounding.
 
     Parameters
     ----------

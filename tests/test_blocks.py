@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from slamcourse import _blocks
-from slamcourse._blocks import BIT_SELECT_ROWS, blockwise, reciprocal, selection, where
+from slamcourse._blocks import BLOCK_ROWS, blockwise, reciprocal, selection, where
 
 RNG = np.random.default_rng(7)
 SPECIAL = np.array([0.0, -0.0, np.inf, -np.inf, np.nan, 5e-324, -1.5, 1e308])
@@ -20,7 +20,7 @@ def _same_bits(a, b):
     np.testing.assert_array_equal(a.view(np.int64), b.view(np.int64))
 
 
-@pytest.mark.parametrize("n", [1, 7, BIT_SELECT_ROWS - 1, BIT_SELECT_ROWS, 3 * BIT_SELECT_ROWS])
+@pytest.mark.parametrize("n", [1, 7, BLOCK_ROWS - 1, BLOCK_ROWS, 3 * BLOCK_ROWS])
 @pytest.mark.parametrize("kind", ["mixed", "nowhere", "everywhere"])
 def test_where_selects_the_bits_numpy_where_selects(n, kind):
     condition = {

@@ -296,11 +296,11 @@ def test_rotvec_to_quat_by_hand():
 
 def test_rotvec_to_quat_is_continuous_at_the_taylor_threshold():
     n = np.array([2.0, -3.0, 6.0]) / 7.0
-    theta = 4 * TAYLOR_THRESHOLD * np.array([1 - 1e-9, 1 + 1e-9])  # its quarter angle
-    q = sc.rotvec_to_quat(theta[:, None] * n)  # below and above: series and tan(θ/4)/(θ/2)
+    theta = 2 * TAYLOR_THRESHOLD * np.array([1 - 1e-9, 1 + 1e-9])  # its half angle
+    q = sc.rotvec_to_quat(theta[:, None] * n)  # below and above: series and sin(θ/2)/θ
     ratio = q[:, 1:] / (theta[:, None] * n)
     expected = np.broadcast_to(0.5 - theta[:, None] ** 2 / 48, (2, 3))
-    # kappa, its product with v and the division by 1 + tau^2 round: 2 ulp of 0.5 at most
+    # sin(θ/2), the division by θ/2 and the product with v round: 2 ulp of 0.5 at most
     np.testing.assert_allclose(ratio, expected, rtol=2 * EPS)
 
 

@@ -73,8 +73,8 @@ def test_tiny_rotation_vectors_keep_full_relative_precision(theta):
 
 
 def test_the_taylor_branch_joins_the_closed_form_smoothly():
-    # the Taylor series is used below a quarter angle of TAYLOR_THRESHOLD, i.e. theta < 4e-4
-    theta = 4 * TAYLOR_THRESHOLD * np.array([1 - 1e-9, 1 + 1e-9])
+    # the Taylor series is used below a half angle of TAYLOR_THRESHOLD, i.e. theta < 2e-4
+    theta = 2 * TAYLOR_THRESHOLD * np.array([1 - 1e-9, 1 + 1e-9])
     R = rotvec_to_matrix(theta[:, None] * np.array([0.0, 0.0, 1.0]))
     assert_allclose(R, rotz(theta), rtol=0, atol=2e-16)
 
