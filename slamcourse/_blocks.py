@@ -6,16 +6,17 @@ the formula on the slide. A kernel sees its inputs entry by entry: a 3-vector is
 results the same way (a matrix as a nested list of its nine entries). Each entry is a *column*:
 
 - for a batch, :func:`blockwise` broadcasts the inputs over their leading (batch) axes, flattens
-  them to rows and feeds the kernel ``BLOCK_ROWS`` rows at a time, so each entry is a numpy array
-  of up to ``BLOCK_ROWS`` values and every step of the formula is one vectorised ufunc call;
-  blocks keep the temporaries of a long formula in the CPU cache instead of streaming them
-  through main memory once per operation, and the results go straight into preallocated
-  outputs, so a conversion of N rotations needs little more memory than its input and output;
+  them to rows and feeds the kernel ``BLOCK_ROWS`` rows at a time (a batch of up to
+  ``BLOCK_ROWS`` rows in one go, on whole-array views), so each entry is a numpy array of up to
+  ``BLOCK_ROWS`` values and every step of the formula is one vectorised ufunc call; blocks keep
+  the temporaries of a long formula in the CPU cache instead of streaming them through main
+  memory once per operation, and the results are copied into preallocated outputs, so a
+  conversion of N rotations needs little more memory than its input and output;
 - for a single item, each entry is a plain Python ``float``: the same formula then costs a few
   dozen float operations instead of a few dozen ufunc calls of about a microsecond each.
 
 The two give the same bits: ``+ - * /`` and ``sqrt`` are correctly rounded IEEE operations in
-both, and the transcendental functions below (``sin``, ``cos``, ``tan``, ``arctan2``) are
+both, and the transcendental functions below (``sin``, ``cos``, ``arctan2``) are
 numpy's for a float too. A kernel uses only arithmetic, comparisons, ``&``/``|``, the builtin
 ``abs`` and the functions of this module, and guards its divisions with :func:`where` or
 :func:`maximum` (a single row is Python arithmetic, where dividing by zero raises).
@@ -96,11 +97,6 @@ def sin(x):
 def cos(x):
     """:math:`\\cos x` by numpy, also for one row (so both give the same bits)."""
     return np.cos(x) if isinstance(x, np.ndarray) else float(np.cos(x))
-
-
-def tan(x):
-    """:math:`\\tan x` by numpy, also for one row (so both give the same bits)."""
-    return np.tan(x) if isinstance(x, np.ndarray) else float(np.tan(x))
 
 
 def arctan2(y, x):

@@ -71,6 +71,13 @@ def euler_zyx_to_matrix(yaw, pitch, roll):
     ------
     ValueError
         If an angle is not finite or the shapes do not broadcast.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> R = sc.euler_zyx_to_matrix(0.3, 0.2, 0.1)
+    >>> bool(np.allclose(R, sc.rotz(0.3) @ sc.roty(0.2) @ sc.rotx(0.1), rtol=0, atol=1e-15))
+    True
     """
     yaw, pitch, roll = as_array(yaw, "yaw"), as_array(pitch, "pitch"), as_array(roll, "roll")
     return blockwise(_euler_zyx_to_matrix_rows, [(yaw, 0), (pitch, 0), (roll, 0)], (3, 3))
@@ -135,6 +142,17 @@ def matrix_to_euler_zyx(
     -----
     GimbalLockWarning
         If any matrix is at the lock (not with ``return_lock=True``).
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> yaw, pitch, roll = sc.matrix_to_euler_zyx(sc.euler_zyx_to_matrix(0.3, 0.2, 0.1))
+    >>> print(round(float(yaw), 6), round(float(pitch), 6), round(float(roll), 6))
+    0.3 0.2 0.1
+    >>> R = sc.euler_zyx_to_matrix(0.3, np.pi / 2, 0.1)  # at gimbal lock: only yaw - roll
+    >>> yaw, pitch, roll, locked = sc.matrix_to_euler_zyx(R, return_lock=True)
+    >>> print(round(float(yaw), 6), round(float(pitch), 6), float(roll), bool(locked))
+    0.2 1.570796 0.0 True
     """
     R = as_rotation_matrix(R, "R", tol)
     kernel = partial(_matrix_to_euler_zyx_rows, lock_tol=check_positive(lock_tol, "lock_tol"))
@@ -144,15 +162,22 @@ def matrix_to_euler_zyx(
 
 def lock_result(yaw, pitch, roll, locked, what: str, lock_tol: float, return_lock: bool):
     """``(yaw, pitch, roll, locked)`` with ``return_lock``, else ``(yaw, pitch, roll)`` and one
-    :class:`GimbalLockWarning` saying how many of the ``what`` were at the lock."""
+    :class:`GimbalLockWarning` saying how many of the ``what`` were at the lock.
+
+    Examples
+    --------
+    >>> from slamcourse.euler import lock_result
+    >>> lock_result(0.2, 1.5707963267948966, 0.0, 1.0, "matrices", 1e-15, return_lock=True)
+    (0.2, 1.5707963267948966, 0.0, True)
+    """
     locked = locked != 0.0  # the kernel's flag, as bool
     if return_lock:
         return yaw, pitch, roll, locked
-    warn_gimbal_lock(locked, what, lock_tol)
+    _warn_gimbal_lock(locked, what, lock_tol)
     return yaw, pitch, roll
 
 
-def warn_gimbal_lock(locked, what: str, lock_tol: float) -> None:
+def _warn_gimbal_lock(locked, what: str, lock_tol: float) -> None:
     """One :class:`GimbalLockWarning` saying how many of the ``what`` were at the lock."""
     n_locked = np.count_nonzero(locked)
     if n_locked:

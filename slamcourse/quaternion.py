@@ -252,6 +252,13 @@ def quat_multiply(qa, qb):
     ------
     ValueError
         If an argument does not have shape (..., 4) or is not finite.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> i, j = [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]
+    >>> sc.quat_multiply(i, j), sc.quat_multiply(j, i)  # ij = k, ji = -k
+    (array([0., 0., 0., 1.]), array([ 0.,  0.,  0., -1.]))
     """
     qa, qb = as_array(qa, "qa", (4,)), as_array(qb, "qb", (4,))
     return blockwise(_product_rows, [(qa, 1), (qb, 1)], (4,))
@@ -273,6 +280,12 @@ def quat_conjugate(q):
     ------
     ValueError
         If ``q`` does not have shape (..., 4) or is not finite.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> sc.quat_conjugate([1.0, 2.0, 3.0, 4.0])
+    array([ 1., -2., -3., -4.])
     """
     return blockwise(_conjugate, [(as_array(q, "q", (4,)), 1)], (4,))
 
@@ -294,6 +307,14 @@ def quat_norm(q):
     ------
     ValueError
         If ``q`` does not have shape (..., 4), is not finite, or its norm exceeds ``MAX_NORM``.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> float(sc.quat_norm([1.0, 2.0, 2.0, 4.0]))
+    5.0
+    >>> sc.quat_norm(np.zeros((2, 4)))
+    array([0., 0.])
     """
     _, n2 = _as_quat(q, "q", allow_zero=True)
     return np.sqrt(n2)[()]
@@ -316,6 +337,12 @@ def quat_normalize(q):
     ------
     ValueError
         On a wrong shape, non-finite values, or a zero quaternion (norm below ``MIN_NORM``).
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> sc.quat_normalize([1.0, 2.0, 2.0, 4.0])
+    array([0.2, 0.4, 0.4, 0.8])
     """
     q, n2 = _as_quat(q, "q")
     return q / np.sqrt(n2)[..., None]
@@ -340,6 +367,15 @@ def quat_inverse(q):
     ValueError
         On a wrong shape, non-finite values, or a zero quaternion (norm below ``MIN_NORM``),
         which has no inverse.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> q = [1.0, 2.0, 2.0, 4.0]
+    >>> sc.quat_inverse(q)
+    array([ 0.04, -0.08, -0.08, -0.16])
+    >>> sc.quat_multiply(q, sc.quat_inverse(q))
+    array([1., 0., 0., 0.])
     """
     q, n2 = _as_quat(q, "q")
     return blockwise(_inverse_rows, [(q, 1), (n2, 0)], (4,))
@@ -374,6 +410,17 @@ def quat_rotate(q, p):
     ------
     ValueError
         On wrong shapes, non-finite values or a zero quaternion.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> q = sc.axis_angle_to_quat([0.0, 0.0, 1.0], np.pi / 2)
+    >>> print(np.round(sc.quat_rotate(q, [1.0, 0.0, 0.0]), 3))
+    [0. 1. 0.]
+    >>> points = [[1.0, 0.0, 0.0], [0.0, 0.0, 2.0]]
+    >>> print(np.round(sc.quat_rotate(10 * q, points), 3))  # any non-zero scale of q
+    [[0. 1. 0.]
+     [0. 0. 2.]]
     """
     q, p = as_array(q, "q", (4,), finite=False), as_array(p, "p", (3,))
     moved, norm2 = blockwise(_rotate_rows, [(q, 1), (p, 1)], [(3,), ()])
@@ -410,6 +457,12 @@ def axis_angle_to_quat(axis, angle):
     ------
     ValueError
         On wrong shapes, non-finite values, or a zero axis with a non-zero angle.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.axis_angle_to_quat([0.0, 0.0, 2.0], np.pi / 2), 6))
+    [0.707107 0.       0.       0.707107]
     """
     axis, angle = as_axis_angle(axis, angle)
     return blockwise(_axis_angle_to_quat_rows, [(axis, 1), (angle, 0)], (4,))
@@ -448,6 +501,13 @@ def quat_to_axis_angle(q):
     ------
     ValueError
         On a wrong shape, non-finite values or a zero quaternion.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> axis, angle = sc.quat_to_axis_angle([0.0, 0.0, 0.0, -2.0])  # pi about -z
+    >>> print(np.round(axis, 3), round(float(angle), 6))
+    [0. 0. 1.] 3.141593
     """
     q, _ = _as_quat(q, "q")
     return blockwise(_quat_to_axis_angle_rows, [(q, 1)], [(3,), ()])
@@ -480,6 +540,14 @@ def rotvec_to_quat(v):
     ValueError
         If ``v`` does not have shape (..., 3), is not finite, or has a component beyond
         ``MAX_ROTVEC_NORM``.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.rotvec_to_quat([0.0, 0.0, np.pi / 2]), 6))
+    [0.707107 0.       0.       0.707107]
+    >>> sc.rotvec_to_quat([0.0, 0.0, 0.0])
+    array([1., 0., 0., 0.])
     """
     return blockwise(_rotvec_to_quat_rows, [(as_rotvec(v), 1)], (4,))
 
@@ -513,6 +581,12 @@ def quat_to_rotvec(q):
     ------
     ValueError
         On a wrong shape, non-finite values or a zero quaternion.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.quat_to_rotvec([-0.5, 0.5, 0.5, 0.5]), 6))  # w < 0: flipped first
+    [-1.2092 -1.2092 -1.2092]
     """
     q, _ = _as_quat(q, "q")
     return blockwise(_quat_to_rotvec_rows, [(q, 1)], (3,))
@@ -550,6 +624,14 @@ def quat_to_matrix(q):
     ------
     ValueError
         On a wrong shape, non-finite values or a zero quaternion.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.quat_to_matrix([1.0, 0.0, 0.0, 1.0]), 3))  # norm sqrt(2): pi/2 about z
+    [[ 0. -1.  0.]
+     [ 1.  0.  0.]
+     [ 0.  0.  1.]]
     """
     q = as_array(q, "q", (4,), finite=False)  # NaN and inf fail the norm check
     R, norm2 = blockwise(_quat_to_matrix_rows, [(q, 1)], [(3, 3), ()])
@@ -589,6 +671,14 @@ def matrix_to_quat(R, tol: float = ROTATION_TOL):
     ValueError
         If ``R`` is not a (batch of) rotation matrix: see
         :func:`slamcourse.rotation.check_rotation_matrix`.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.matrix_to_quat(sc.rotz(np.pi / 2)), 6))
+    [0.707107 0.       0.       0.707107]
+    >>> sc.matrix_to_quat(np.diag([1.0, -1.0, -1.0]))  # pi about x: w = 0
+    array([0., 1., 0., 0.])
     """
     R = as_rotation_matrix(R, "R", tol)
     return blockwise(_matrix_to_quat_rows, [(R, 2)], (4,))
@@ -626,6 +716,14 @@ def euler_zyx_to_quat(yaw, pitch, roll):
     ------
     ValueError
         If an angle is not finite or the shapes do not broadcast.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> q = sc.euler_zyx_to_quat(0.3, 0.2, 0.1)
+    >>> R = sc.euler_zyx_to_matrix(0.3, 0.2, 0.1)
+    >>> bool(np.allclose(sc.quat_to_matrix(q), R, rtol=0, atol=1e-15))
+    True
     """
     yaw, pitch, roll = as_array(yaw, "yaw"), as_array(pitch, "pitch"), as_array(roll, "roll")
     return blockwise(_euler_zyx_to_quat_rows, [(yaw, 0), (pitch, 0), (roll, 0)], (4,))
@@ -671,6 +769,17 @@ def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL, *, return_lock: bool = Fals
     -----
     GimbalLockWarning
         If any quaternion is at the lock (not with ``return_lock=True``).
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> yaw, pitch, roll = sc.quat_to_euler_zyx(sc.euler_zyx_to_quat(0.3, 0.2, 0.1))
+    >>> print(round(float(yaw), 6), round(float(pitch), 6), round(float(roll), 6))
+    0.3 0.2 0.1
+    >>> q = sc.euler_zyx_to_quat(0.3, -np.pi / 2, 0.1)  # at gimbal lock: only yaw + roll
+    >>> *angles, locked = sc.quat_to_euler_zyx(q, return_lock=True)
+    >>> print(np.round(angles, 6), bool(locked))
+    [ 0.4      -1.570796  0.      ] True
     """
     q = as_array(q, "q", (4,), finite=False)  # NaN and inf fail the norm check
     kernel = partial(_quat_to_euler_zyx_rows, lock_tol=check_positive(lock_tol, "lock_tol"))
@@ -716,6 +825,17 @@ def quat_slerp(q0, q1, t):
     ------
     ValueError
         On wrong shapes, non-finite values or a zero quaternion.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> q0, q1 = [1.0, 0.0, 0.0, 0.0], sc.axis_angle_to_quat([0.0, 0.0, 1.0], np.pi / 2)
+    >>> print(np.round(sc.quat_slerp(q0, q1, [0.0, 0.5, 1.0]), 6))
+    [[1.       0.       0.       0.      ]
+     [0.92388  0.       0.       0.382683]
+     [0.707107 0.       0.       0.707107]]
+    >>> print(np.round(sc.quat_to_rotvec(sc.quat_slerp(q0, q1, 0.5)), 6))  # half way: pi/4 about z
+    [0.       0.       0.785398]
     """
     q0, _ = _as_quat(q0, "q0")
     q1, _ = _as_quat(q1, "q1")

@@ -54,6 +54,16 @@ def rotx(a):
     Returns
     -------
     numpy.ndarray, shape ``a.shape + (3, 3)``
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.rotx(np.pi / 2), 3))
+    [[ 1.  0.  0.]
+     [ 0.  0. -1.]
+     [ 0.  1.  0.]]
+    >>> sc.rotx([0.1, 0.2]).shape
+    (2, 3, 3)
     """
     return _elementary_rotation(a, 0)
 
@@ -72,6 +82,14 @@ def roty(a):
     Returns
     -------
     numpy.ndarray, shape ``a.shape + (3, 3)``
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.roty(np.pi / 2), 3))
+    [[ 0.  0.  1.]
+     [ 0.  1.  0.]
+     [-1.  0.  0.]]
     """
     return _elementary_rotation(a, 1)
 
@@ -90,6 +108,16 @@ def rotz(a):
     Returns
     -------
     numpy.ndarray, shape ``a.shape + (3, 3)``
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.rotz(np.pi / 2), 3))
+    [[ 0. -1.  0.]
+     [ 1.  0.  0.]
+     [ 0.  0.  1.]]
+    >>> print(np.round(sc.rotz(np.pi / 2) @ [1.0, 0.0, 0.0], 3))
+    [0. 1. 0.]
     """
     return _elementary_rotation(a, 2)
 
@@ -163,6 +191,18 @@ def as_rotation_matrix(R, name: str = "R", tol: float = ROTATION_TOL) -> np.ndar
         Naming ``name``, the failed property and by how much: the shape, the first non-finite
         value, the largest :math:`\lVert R^T R - I \rVert_F` of the batch (with its index), or
         the determinant of the first reflection (with its index and how many there are).
+
+    Examples
+    --------
+    >>> from slamcourse.rotation import as_rotation_matrix
+    >>> as_rotation_matrix(np.eye(3), "R_wc")
+    array([[1., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 1.]])
+    >>> as_rotation_matrix(2 * np.eye(3), "R_wc")
+    Traceback (most recent call last):
+    ...
+    ValueError: R_wc: expected a rotation matrix (R^T R = I), got ||R^T R - I||_F = 5.2 > ...
     """
     R = as_array(R, name, (3, 3), finite=False)  # NaN and inf fail the rotation test
     tol = check_positive(tol, "tol")
@@ -196,6 +236,18 @@ def check_rotation_matrix(R, tol: float = ROTATION_TOL) -> np.ndarray:
         Saying which property fails and by how much: wrong shape, non-finite values,
         :math:`\lVert R^T R - I \rVert_F >` ``tol`` (the worst matrix of a batch, with its
         index), or :math:`\det R = -1` (a reflection).
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> sc.check_rotation_matrix(np.eye(3))
+    array([[1., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 1.]])
+    >>> sc.check_rotation_matrix(np.diag([1.0, 1.0, -1.0]))
+    Traceback (most recent call last):
+    ...
+    ValueError: R: expected a rotation matrix (det R = +1), got det R = -1: a reflection
     """
     return as_rotation_matrix(R, "R", tol)
 
@@ -221,6 +273,12 @@ def is_rotation_matrix(R, tol: float = ROTATION_TOL):
     ValueError
         If ``R`` does not have shape (..., 3, 3) or holds NaN or inf (those are not a question
         of being a rotation but of bad input).
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> sc.is_rotation_matrix(np.stack([np.eye(3), np.diag([1.0, 1.0, -1.0]), 2 * np.eye(3)]))
+    array([ True, False, False])
     """
     R = as_array(R, "R", (3, 3))
     tol = check_positive(tol, "tol")
@@ -252,6 +310,16 @@ def rotation_residual(R):
     ------
     ValueError
         If ``R`` does not have shape (..., 3, 3) or holds NaN or inf.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> residual, det = sc.rotation_residual(np.diag([1.0, 1.0, -1.0]))
+    >>> float(residual), float(det)
+    (0.0, -1.0)
+    >>> residual, det = sc.rotation_residual(np.diag([1.0, 2.0, 1.0]))
+    >>> float(residual), float(det)
+    (3.0, 2.0)
     """
     return blockwise(_orthogonality_and_det_rows, [(as_array(R, "R", (3, 3)), 2)], [(), ()])
 
@@ -280,6 +348,14 @@ def project_to_rotation(M):
     numpy.ndarray, shape (..., 3, 3)
         Rotation matrices. A rotation comes back unchanged to rounding. If ``M`` has rank 1 or
         0 the nearest rotation is not unique and one of them is returned.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> M = sc.rotz(0.3) + 1e-3 * np.ones((3, 3))  # drifted from SO(3)
+    >>> R = sc.project_to_rotation(M)
+    >>> bool(sc.is_rotation_matrix(R, tol=1e-14)), bool(np.abs(R - sc.rotz(0.3)).max() < 2e-3)
+    (True, True)
     """
     M = as_array(M, "M", (3, 3))
     U, _, Vt = np.linalg.svd(M)

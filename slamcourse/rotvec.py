@@ -114,7 +114,18 @@ def _matrix_to_rotvec_rows(R):
 
 
 def as_rotvec(v, name: str = "v") -> np.ndarray:
-    """``v`` as float64 rotation vectors (..., 3), refused beyond ``MAX_ROTVEC_NORM``."""
+    """``v`` as float64 rotation vectors (..., 3), refused beyond ``MAX_ROTVEC_NORM``.
+
+    Examples
+    --------
+    >>> from slamcourse.rotvec import as_rotvec
+    >>> as_rotvec([0, 0, 1])
+    array([0., 0., 1.])
+    >>> as_rotvec([0, 0, 1e200], "omega")
+    Traceback (most recent call last):
+    ...
+    ValueError: omega: expected components below 1e+150 rad, got 1e+200
+    """
     v = as_array(v, name, (3,), finite=False)
     largest = largest_magnitude(v)
     if not largest <= MAX_ROTVEC_NORM:  # also NaN and inf, refused as such first
@@ -126,7 +137,18 @@ def as_rotvec(v, name: str = "v") -> np.ndarray:
 
 
 def as_axis_angle(axis, angle) -> tuple[np.ndarray, np.ndarray]:
-    """``axis`` (..., 3) and ``angle`` (...) as float64; a zero axis only with the angle 0."""
+    """``axis`` (..., 3) and ``angle`` (...) as float64; a zero axis only with the angle 0.
+
+    Examples
+    --------
+    >>> from slamcourse.rotvec import as_axis_angle
+    >>> as_axis_angle([0, 0, 2], 0.5)
+    (array([0., 0., 2.]), array(0.5))
+    >>> as_axis_angle([0, 0, 0], 0.5)
+    Traceback (most recent call last):
+    ...
+    ValueError: axis: expected a non-zero axis for a non-zero angle, got a zero axis with ...
+    """
     axis = as_array(axis, "axis", (3,))
     angle = as_array(angle, "angle")
     zero_axis = (axis[..., 0] == 0.0) & (axis[..., 1] == 0.0) & (axis[..., 2] == 0.0)
@@ -171,6 +193,16 @@ def rotvec_to_matrix(v):
     ValueError
         If ``v`` does not have shape (..., 3), is not finite, or has a component beyond
         ``MAX_ROTVEC_NORM``.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.rotvec_to_matrix([0.0, 0.0, np.pi / 2]), 3))
+    [[ 0. -1.  0.]
+     [ 1.  0.  0.]
+     [ 0.  0.  1.]]
+    >>> sc.rotvec_to_matrix(np.zeros((5, 3))).shape
+    (5, 3, 3)
     """
     return blockwise(_rotvec_to_matrix_rows, [(as_rotvec(v), 1)], (3, 3))
 
@@ -202,6 +234,15 @@ def axis_angle_to_matrix(axis, angle):
     ------
     ValueError
         On wrong shapes, non-finite values, or a zero axis with a non-zero angle.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> R = sc.axis_angle_to_matrix([0.0, 0.0, 2.0], np.pi / 2)  # the axis is normalised
+    >>> print(np.round(R, 3))
+    [[ 0. -1.  0.]
+     [ 1.  0.  0.]
+     [ 0.  0.  1.]]
     """
     axis, angle = as_axis_angle(axis, angle)
     return blockwise(_axis_angle_to_matrix_rows, [(axis, 1), (angle, 0)], (3, 3))
@@ -245,6 +286,16 @@ def matrix_to_axis_angle(R, tol: float = ROTATION_TOL):
     ValueError
         If ``R`` is not a (batch of) rotation matrix: see
         :func:`slamcourse.rotation.check_rotation_matrix`.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> axis, angle = sc.matrix_to_axis_angle(sc.rotz(-0.5))
+    >>> print(np.round(axis, 3), round(float(angle), 3))
+    [ 0.  0. -1.] 0.5
+    >>> axis, angle = sc.matrix_to_axis_angle(np.diag([-1.0, -1.0, 1.0]))  # pi, exactly
+    >>> print(np.round(axis, 3), round(float(angle), 3))
+    [0. 0. 1.] 3.142
     """
     R = as_rotation_matrix(R, "R", tol)
     return blockwise(_matrix_to_axis_angle_rows, [(R, 2)], [(3,), ()])
@@ -274,6 +325,14 @@ def matrix_to_rotvec(R, tol: float = ROTATION_TOL):
     ValueError
         If ``R`` is not a (batch of) rotation matrix: see
         :func:`slamcourse.rotation.check_rotation_matrix`.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.matrix_to_rotvec(sc.rotx(0.25)), 3))
+    [0.25 0.   0.  ]
+    >>> print(np.round(sc.matrix_to_rotvec(sc.rotvec_to_matrix([0.1, -0.2, 0.3])), 3))
+    [ 0.1 -0.2  0.3]
     """
     R = as_rotation_matrix(R, "R", tol)
     return blockwise(_matrix_to_rotvec_rows, [(R, 2)], (3,))

@@ -23,7 +23,18 @@ _BOTTOM_ROW = np.array([0.0, 0.0, 0.0, 1.0])
 def as_transform(T, name: str = "T", tol: float = ROTATION_TOL) -> np.ndarray:
     """``T`` as float64 SE(3) matrices: bottom row ``[0, 0, 0, 1]`` within ``tol``, top-left block
     a rotation (:func:`slamcourse.rotation.as_rotation_matrix`), else a ``ValueError`` that
-    names the argument ``name``. The one validator of transforms, shared by every module."""
+    names the argument ``name``. The one validator of transforms, shared by every module.
+
+    Examples
+    --------
+    >>> from slamcourse.transform import as_transform
+    >>> as_transform(np.eye(4)).shape
+    (4, 4)
+    >>> as_transform(np.ones((4, 4)), "T_wc")
+    Traceback (most recent call last):
+    ...
+    ValueError: T_wc: expected bottom row [0, 0, 0, 1], got [1.0, 1.0, 1.0, 1.0]
+    """
     T = as_array(T, name, (4, 4))
     bottom_error = np.abs(T[..., 3, :] - _BOTTOM_ROW)
     if np.any(bottom_error > tol):
@@ -65,6 +76,15 @@ def make_transform(R, t, tol: float = ROTATION_TOL):
     ValueError
         If ``R`` is not a rotation matrix, ``t`` is not (..., 3), a value is not finite, or the
         batch shapes do not broadcast.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> sc.make_transform(np.eye(3), [1.0, 2.0, 3.0])
+    array([[1., 0., 0., 1.],
+           [0., 1., 0., 2.],
+           [0., 0., 1., 3.],
+           [0., 0., 0., 1.]])
     """
     R = as_rotation_matrix(R, "R", tol)
     t = as_array(t, "t", (3,))
@@ -100,6 +120,18 @@ def transform_inverse(T, tol: float = ROTATION_TOL):
     ------
     ValueError
         If ``T`` has the wrong shape, is not finite, or is not in SE(3).
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> T = sc.make_transform(sc.rotz(np.pi / 2), [1.0, 2.0, 3.0])
+    >>> print(np.round(sc.transform_inverse(T), 3))
+    [[ 0.  1.  0. -2.]
+     [-1.  0.  0.  1.]
+     [ 0.  0.  1. -3.]
+     [ 0.  0.  0.  1.]]
+    >>> bool(np.allclose(sc.transform_inverse(T) @ T, np.eye(4), rtol=0, atol=1e-15))
+    True
     """
     T = as_transform(T, "T", tol)
     Rt, t = np.swapaxes(T[..., :3, :3], -1, -2), T[..., :3, 3]
@@ -134,6 +166,14 @@ def transform_points(T, p, tol: float = ROTATION_TOL):
     ValueError
         If ``T`` is not in SE(3), ``p`` is not (..., 3), a value is not finite, or the batch
         shapes do not broadcast.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> T = sc.make_transform(sc.rotz(np.pi / 2), [1.0, 0.0, 0.0])
+    >>> print(np.round(sc.transform_points(T, [[1.0, 0.0, 0.0], [0.0, 0.0, 5.0]]), 3))
+    [[1. 1. 0.]
+     [1. 0. 5.]]
     """
     T = as_transform(T, "T", tol)
     p = as_array(p, "p", (3,))
@@ -151,6 +191,12 @@ def to_homogeneous(p):
     -------
     numpy.ndarray, shape (..., 4)
         The last coordinate is 1.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> sc.to_homogeneous([[1.0, 2.0, 3.0]])
+    array([[1., 2., 3., 1.]])
     """
     p = as_array(p, "p", (3,))
     ph = np.ones(p.shape[:-1] + (4,))
@@ -177,6 +223,16 @@ def from_homogeneous(ph):
     ValueError
         If ``ph`` is not (..., 4) or not finite, if ``w = 0`` (a point at infinity, a direction,
         has no 3D point), or if the division overflows.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> sc.from_homogeneous([2.0, 4.0, 6.0, 2.0])
+    array([1., 2., 3.])
+    >>> sc.from_homogeneous([1.0, 0.0, 0.0, 0.0])
+    Traceback (most recent call last):
+    ...
+    ValueError: ph: expected a non-zero last coordinate, got w = 0, a point at infinity
     """
     ph = as_array(ph, "ph", (4,))
     w = ph[..., 3]
