@@ -162,23 +162,17 @@ def _as_rows(a: np.ndarray, k: int, batch: tuple[int, ...], n: int) -> np.ndarra
     return a.reshape((n,) + trailing)
 
 
-def _columns(out: np.ndarray, trailing: tuple[int, ...]) -> list[np.ndarray]:
-    """The columns ``out[:, i, j, ...]`` of an output (n, *trailing), one per entry, in the
-    order of ``itertools.product`` over the trailing axes."""
-    entry_major = _rows_last(out)
-    return [_entry(entry_major, index) for index in itertools.product(*map(range, trailing))]
-
-
 def _blocks_of_rows(kernel, inputs, batch, outs_trailing, single):
     """Run ``kernel`` over ``BLOCK_ROWS`` rows at a time, writing into preallocated outputs."""
     n = math.prod(batch)
     rows = [_rows_last(_as_rows(a, k, batch, n)) for a, k in inputs]  # [i, j][rows]
     outs = [np.empty((n,) + t) for t in outs_trailing]
-    columns = [_columns(o, t) for o, t in zip(outs, outs_trailing, strict=True)]
+    # out[:, i, j] for every entry (i, j), in the order of itertools.product over (i, j)
+    columns = [list(o.reshape(n, math.prod(t)).T) for o, t in zip(outs, outs_trailing, strict=True)]
     with np.errstate(all="ignore"):  # rows the caller refuses afterwards may give inf or NaN
         for start in range(0, n, BLOCK_ROWS):
             block = slice(start, start + BLOCK_ROWS)
-            results = kernel(*(r if n <= BLOCK_ROWS else r[..., block] for r in rows))
+            results = kernel(*(r[..., block] for r in rows))
             for cols, result, t in zip(columns, (results,) if single else results, outs_trailing,
                                        strict=True):
                 for col, index in zip(cols, itertools.product(*map(range, t)), strict=True):

@@ -14,7 +14,9 @@ PUBLIC = sorted(
         (module.__name__, name): obj
         for module in CORE
         for name, obj in vars(module).items()
-        if inspect.isfunction(obj) and not name.startswith("_") and obj.__module__ == module.__name__
+        if inspect.isfunction(obj)
+        and not name.startswith("_")
+        and obj.__module__ == module.__name__
     }.items()
 )
 
