@@ -2,8 +2,9 @@
 
 Run from the repository root::
 
-    python benchmarks/bench_rotations.py              # N = 1, 1e3, 1e6 (about two minutes)
-    python benchmarks/bench_rotations.py --quick      # N = 1 and 1e3 only, a smoke run
+    python benchmarks/bench_rotations.py              # N = 1, 1e2, ..., 1e6 (a few minutes)
+    python benchmarks/bench_rotations.py --avx2       # the same with numpy held to AVX2
+    python benchmarks/bench_rotations.py --quick      # N = 1, 1e2 and 1e3 only, a smoke run
     python benchmarks/bench_rotations.py --markdown   # the tables as Markdown, for the README
 
 Method. Both libraries get the same arrays and return the same result (checked before timing).
@@ -12,27 +13,37 @@ quaternions passed ``scalar_first=True`` (slamcourse's ``[w, x, y, z]``); rows m
 "prebuilt" give scipy ready-made ``Rotation`` objects instead. For each conversion and N the two
 are timed interleaved (slamcourse and scipy alternate, and swap which goes first, every repeat),
 each repeat calling the function often enough to last ``--min-time`` seconds; the table gives
-the median time per call over ``--repeats`` (>= 5) repeats, their ratio, and the time of copying
-the input arrays (``ndarray.copy``), the memory-bandwidth floor no conversion can beat. N = 1 is
-a single item (a (3, 3) matrix, a 4-vector), not a batch of one. One BLAS/OpenMP thread.
+the median time per call over ``--repeats`` (>= 5) repeats, their ratio, and the floor: the time
+of writing an array of the output's size (``numpy.empty`` and ``fill``), which no conversion can
+beat. N = 1 is a single item (a (3, 3) matrix, a 4-vector), not a batch of one. One BLAS/OpenMP
+thread. ``--avx2`` sets ``NPY_DISABLE_CPU_FEATURES`` so that numpy's loops use AVX2 at most (on
+an AVX-512 machine: what a user without AVX-512 gets); the machine line names the SIMD level.
+
+Goals (the core issue): every conversion at most 1.0x scipy at every N, never above 2.0x; peak
+memory at N = 1e6 within 1.33x input + output. ``benchmarks/RESULTS.md`` explains the misses.
 
 Peak memory at N = 1e6 is measured with ``tracemalloc`` (which sees numpy's buffers) and reported
 as ``(input + peak allocated during the call) / (input + output)``; for slamcourse only, since
 scipy's Cython kernels allocate outside numpy, invisible to tracemalloc.
 """
 
-# ruff: noqa: E402 (the thread count must be fixed before numpy is imported)
+# ruff: noqa: E402 (the thread count and SIMD level must be fixed before numpy is imported)
 import os
+import sys
+
+#: numpy's CPU features above AVX2 (x86-64-v3), disabled by ``--avx2``.
+AVX512_FEATURES = "X86_V4 AVX512_ICL AVX512_SPR"
 
 if __name__ == "__main__":
     for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ[_var] = "1"
+    if "--avx2" in sys.argv:  # read by numpy when it is imported, so set here
+        os.environ["NPY_DISABLE_CPU_FEATURES"] = AVX512_FEATURES
 
 import argparse
 import gc
 import platform
 import statistics
-import sys
 import time
 import tracemalloc
 from collections.abc import Callable
@@ -44,8 +55,14 @@ from scipy.spatial.transform import Rotation, Slerp
 
 import slamcourse as sc
 
-SIZES = (1, 1_000, 1_000_000)
-QUICK_SIZES = (1, 1_000)
+SIZES = (1, 100, 1_000, 10_000, 100_000, 1_000_000)
+QUICK_SIZES = (1, 100, 1_000)
+
+#: Ratio slamcourse / scipy that every conversion should stay within, and the hard limit.
+GOAL_RATIO, LIMIT_RATIO = 1.0, 2.0
+
+#: Peak memory goal at N = 1e6, as (input + peak allocated) / (input + output).
+MEMORY_GOAL = 1.33
 
 
 def _quat(r: Rotation) -> np.ndarray:
@@ -84,14 +101,12 @@ def _close_up_to_sign(a, b) -> bool:
 
 @dataclass(frozen=True)
 class Case:
-    """One conversion: its inputs (names in the data dict), both implementations, its goal."""
+    """One conversion: its inputs (names in the data dict), both implementations."""
 
     name: str
     args: tuple[str, ...]
     ours: Callable
     theirs: Callable
-    #: Required speed-up over scipy at N = 1e6 (4 for composition, Euler and matrix inputs).
-    goal: float = 1.0
     #: scipy's inputs when they differ from slamcourse's (prebuilt Rotation objects).
     their_args: tuple[str, ...] | None = None
     same: Callable = _close
@@ -103,7 +118,6 @@ CASES = (
         ("R",),
         sc.matrix_to_rotvec,
         lambda R: Rotation.from_matrix(R).as_rotvec(),
-        goal=4,
     ),
     Case(
         "rotvec -> matrix",
@@ -116,7 +130,6 @@ CASES = (
         ("R",),
         sc.matrix_to_quat,
         lambda R: _quat(Rotation.from_matrix(R)),
-        goal=4,
         same=_close_up_to_sign,
     ),
     Case("quat -> matrix", ("q",), sc.quat_to_matrix, lambda q: _rq(q).as_matrix()),
@@ -133,7 +146,6 @@ CASES = (
         ("yaw", "pitch", "roll"),
         sc.euler_zyx_to_matrix,
         lambda e: Rotation.from_euler("ZYX", e).as_matrix(),
-        goal=4,
         their_args=("euler",),
     ),
     Case(
@@ -141,24 +153,21 @@ CASES = (
         ("R",),
         sc.matrix_to_euler_zyx,
         lambda R: Rotation.from_matrix(R).as_euler("ZYX"),
-        goal=4,
     ),
     Case(
         "euler -> quat",
         ("yaw", "pitch", "roll"),
         sc.euler_zyx_to_quat,
         lambda e: _quat(Rotation.from_euler("ZYX", e)),
-        goal=4,
         their_args=("euler",),
         same=_close_up_to_sign,
     ),
-    Case("quat -> euler", ("q",), sc.quat_to_euler_zyx, lambda q: _rq(q).as_euler("ZYX"), goal=4),
+    Case("quat -> euler", ("q",), sc.quat_to_euler_zyx, lambda q: _rq(q).as_euler("ZYX")),
     Case(
         "quat multiply (prebuilt)",
         ("q", "qb"),
         sc.quat_multiply,
         lambda ra, rb: _quat(ra * rb),
-        goal=4,
         their_args=("rot", "rot_b"),
         same=_close_up_to_sign,
     ),
@@ -167,7 +176,6 @@ CASES = (
         ("q", "qb"),
         sc.quat_multiply,
         lambda qa, qb: _quat(_rq(qa) * _rq(qb)),
-        goal=4,
         same=_close_up_to_sign,
     ),
     Case(
@@ -213,9 +221,10 @@ def make_data(n: int, seed: int = 2) -> dict:
     return data
 
 
-def _copy_inputs(*arrays):
-    """The bandwidth floor: one copy of every input array."""
-    return [np.array(a, copy=True) for a in arrays]
+def _write_output(shapes):
+    """The floor: writing arrays of the output's shapes (allocated, then filled)."""
+    for shape in shapes:
+        np.empty(shape).fill(0.5)
 
 
 def _loops_for(fn, args, min_time: float) -> int:
@@ -239,21 +248,23 @@ def _time_per_call(fn, args, loops: int) -> float:
 
 
 def time_case(case: Case, data: dict, repeats: int = 5, min_time: float = 0.05) -> dict:
-    """Median seconds per call of slamcourse, scipy and the input copy, timed interleaved."""
+    """Median seconds per call of slamcourse, scipy and the floor, timed interleaved."""
     ours = [data[k] for k in case.args]
     theirs = [data[k] for k in case.their_args or case.args]
-    if not case.same(case.ours(*ours), case.theirs(*theirs)):
+    result = case.ours(*ours)
+    if not case.same(result, case.theirs(*theirs)):
         raise AssertionError(f"{case.name}: slamcourse and scipy disagree")
+    shapes = [np.shape(r) for r in (result if isinstance(result, tuple) else (result,))]
     runs = {
         "slamcourse": (case.ours, ours),
         "scipy": (case.theirs, theirs),
-        "copy": (_copy_inputs, ours),
+        "floor": (_write_output, [shapes]),
     }
     loops = {key: _loops_for(fn, args, min_time) for key, (fn, args) in runs.items()}
     times = {key: [] for key in runs}
     for r in range(repeats):
         order = ["slamcourse", "scipy"] if r % 2 == 0 else ["scipy", "slamcourse"]
-        for key in order + ["copy"]:
+        for key in order + ["floor"]:
             fn, args = runs[key]
             times[key].append(_time_per_call(fn, args, loops[key]))
     return {key: statistics.median(values) for key, values in times.items()}
@@ -317,17 +328,29 @@ def format_table(header, rows, markdown: bool) -> str:
 
 
 def goal_misses(timings: dict, memory: dict) -> list[str]:
-    """Which goals are missed: N=1e6 ratio <= 1/goal, N=1 ratio <= 1, memory <= 2."""
+    """Which goals are missed: ratio <= 1.0 at every N (and never > 2.0), memory <= 1.33."""
     misses = []
     for (case, n), t in timings.items():
         ratio = t["slamcourse"] / t["scipy"]
-        limit = 1.0 / case.goal if n == max(SIZES) else 1.0
-        if n in (1, max(SIZES)) and ratio > limit:
-            misses.append(f"{case.name} at N = {format_n(n)}: ratio {ratio:.2f} > {limit:.2f}")
+        if ratio > GOAL_RATIO:
+            limit = " (beyond the limit 2.0)" if ratio > LIMIT_RATIO else ""
+            misses.append(f"{case.name} at N = {format_n(n)}: ratio {ratio:.2f} > 1.0{limit}")
     for case, m in memory.items():
-        if m["slamcourse"] > 2.0:
-            misses.append(f"{case.name}: peak memory {m['slamcourse']:.2f} x (input + output) > 2")
+        if m["slamcourse"] > MEMORY_GOAL:
+            misses.append(
+                f"{case.name}: peak memory {m['slamcourse']:.2f} x (input + output) > "
+                f"{MEMORY_GOAL}"
+            )
     return misses
+
+
+def simd_level() -> str:
+    """numpy's enabled SIMD targets above the baseline, e.g. ``X86_V3 X86_V4 ...``."""
+    from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+
+    enabled = [name for name in __cpu_dispatch__ if __cpu_features__.get(name)]
+    disabled = os.environ.get("NPY_DISABLE_CPU_FEATURES", "")
+    return " ".join(enabled) + (f" (NPY_DISABLE_CPU_FEATURES={disabled})" if disabled else "")
 
 
 def machine() -> str:
@@ -343,7 +366,7 @@ def machine() -> str:
     return (
         f"{cpu}, {os.cpu_count()} logical cores; Python {platform.python_version()}, "
         f"numpy {np.__version__}, scipy {scipy.__version__}, slamcourse {sc.__version__}; "
-        f"OPENBLAS_NUM_THREADS={threads}; load average (1 min) {load}"
+        f"numpy SIMD: {simd_level()}; OPENBLAS_NUM_THREADS={threads}; load average (1 min) {load}"
     )
 
 
@@ -358,7 +381,7 @@ def run(sizes, cases=CASES, repeats=5, min_time=0.05, markdown=False, out=sys.st
             if n == max(SIZES):
                 memory[case] = memory_case(case, data)
         del data
-    header = ["conversion", "N", "slamcourse", "scipy", "slamcourse / scipy", "copy of input"]
+    header = ["conversion", "N", "slamcourse", "scipy", "slamcourse / scipy", "floor"]
     rows = [
         [
             case.name,
@@ -366,7 +389,7 @@ def run(sizes, cases=CASES, repeats=5, min_time=0.05, markdown=False, out=sys.st
             format_time(t["slamcourse"]),
             format_time(t["scipy"]),
             f"{t['slamcourse'] / t['scipy']:.2f}",
-            format_time(t["copy"]),
+            format_time(t["floor"]),
         ]
         for case in cases
         for n in sizes
@@ -393,7 +416,9 @@ def run(sizes, cases=CASES, repeats=5, min_time=0.05, markdown=False, out=sys.st
 def main(argv=None) -> int:
     """Command line: see the module docstring."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--quick", action="store_true", help="N = 1 and 1e3 only")
+    parser.add_argument("--quick", action="store_true", help="N = 1, 1e2 and 1e3 only")
+    parser.add_argument("--avx2", action="store_true", help="hold numpy to AVX2 (see above)")
+    parser.add_argument("--sizes", help="comma-separated N, e.g. 100,1e4 (instead of all)")
     parser.add_argument("--markdown", action="store_true", help="print Markdown tables")
     parser.add_argument("--repeats", type=int, default=5, help="repeats per median (>= 5)")
     parser.add_argument("--min-time", type=float, default=0.05, help="seconds per repeat")
@@ -402,7 +427,10 @@ def main(argv=None) -> int:
     if args.repeats < 5:
         parser.error("--repeats: the median needs at least 5 repeats")
     cases = [c for c in CASES if not args.only or any(s in c.name for s in args.only.split(","))]
-    run(QUICK_SIZES if args.quick else SIZES, cases, args.repeats, args.min_time, args.markdown)
+    sizes = QUICK_SIZES if args.quick else SIZES
+    if args.sizes:
+        sizes = tuple(int(float(n)) for n in args.sizes.split(","))
+    run(sizes, cases, args.repeats, args.min_time, args.markdown)
     return 0
 
 

@@ -23,7 +23,7 @@ def test_every_case_agrees_with_scipy_and_times(bench, n):
     data = bench.make_data(n)
     for case in bench.CASES:
         t = bench.time_case(case, data, repeats=1, min_time=0.0)
-        assert set(t) == {"slamcourse", "scipy", "copy"}
+        assert set(t) == {"slamcourse", "scipy", "floor"}
         assert all(seconds > 0 for seconds in t.values())
 
 
@@ -59,11 +59,20 @@ def test_run_prints_both_table_formats(bench):
 def test_formatting_and_goal_check(bench):
     assert [bench.format_n(n) for n in (1, 1000, 1_000_000, 7)] == ["1", "1e3", "1e6", "7"]
     assert [bench.format_time(s) for s in (2.5, 0.0125, 3e-6)] == ["2.5 s", "12.5 ms", "3 µs"]
-    fast, slow = {"slamcourse": 1.0, "scipy": 5.0}, {"slamcourse": 1.0, "scipy": 2.0}
-    case = bench.CASES[0]  # matrix -> rotvec: goal 4x at N = 1e6
-    assert bench.goal_misses({(case, 1_000_000): fast, (case, 1): slow}, {}) == []
-    misses = bench.goal_misses({(case, 1_000_000): slow}, {case: {"slamcourse": 2.5}})
-    assert len(misses) == 2 and "ratio 0.50 > 0.25" in misses[0]
+    fast, slow, slower = ({"slamcourse": 1.0, "scipy": s} for s in (2.0, 0.8, 0.4))
+    case = bench.CASES[0]
+    assert bench.goal_misses({(case, 1_000_000): fast, (case, 1): fast}, {}) == []
+    misses = bench.goal_misses(
+        {(case, 100): slow, (case, 1000): slower}, {case: {"slamcourse": 1.4}}
+    )
+    assert len(misses) == 3
+    assert misses[0].endswith("at N = 1e2: ratio 1.25 > 1.0")
+    assert misses[1].endswith("at N = 1e3: ratio 2.50 > 1.0 (beyond the limit 2.0)")
+    assert "peak memory 1.40 x (input + output) > 1.33" in misses[2]
+
+
+def test_machine_line_names_the_simd_level(bench):
+    assert "numpy SIMD: " in bench.machine()
 
 
 def test_command_line_refuses_fewer_than_5_repeats(bench):
