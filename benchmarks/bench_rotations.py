@@ -54,6 +54,7 @@ import scipy
 from scipy.spatial.transform import Rotation, Slerp
 
 import slamcourse as sc
+from slamcourse import _blocks
 
 SIZES = (1, 100, 1_000, 10_000, 100_000, 1_000_000)
 QUICK_SIZES = (1, 100, 1_000)
@@ -270,6 +271,46 @@ def time_case(case: Case, data: dict, repeats: int = 5, min_time: float = 0.05) 
     return {key: statistics.median(values) for key, values in times.items()}
 
 
+class _CountingArray(np.ndarray):
+    """An array that counts the numpy calls (ufuncs and functions) made on it."""
+
+    calls = 0
+
+    def __array_ufunc__(self, ufunc, method, *inputs, **kwargs):
+        _CountingArray.calls += 1
+        plain = [np.asarray(x) if isinstance(x, _CountingArray) else x for x in inputs]
+        result = getattr(ufunc, method)(*plain, **kwargs)
+        return result.view(_CountingArray) if isinstance(result, np.ndarray) else result
+
+    def __array_function__(self, func, types, args, kwargs):
+        _CountingArray.calls += 1
+        plain = [np.asarray(x) if isinstance(x, _CountingArray) else x for x in args]
+        result = func(*plain, **kwargs)
+        return result.view(_CountingArray) if isinstance(result, np.ndarray) else result
+
+
+def kernel_calls(case: Case, data: dict) -> int:
+    """How many numpy calls the kernel of ``case`` makes on one block (its columns are counted
+    through ``slamcourse._blocks._rows_last``): each costs about a microsecond at N = 1e2."""
+    rows_last = _blocks._rows_last
+    _blocks._rows_last = lambda a: rows_last(a).view(_CountingArray)
+    _CountingArray.calls = 0
+    try:
+        case.ours(*[data[k] for k in case.args])
+    finally:
+        _blocks._rows_last = rows_last
+    return _CountingArray.calls
+
+
+def call_cost(n: int, min_time: float = 0.05) -> float:
+    """Seconds of one numpy call of a kernel over N = ``n`` rows: ``x * y`` on two columns of
+    each block (strided views of an (n, 3) array, as the kernels see them)."""
+    rows = min(n, _blocks.BLOCK_ROWS)
+    x, y, _ = _blocks._rows_last(np.random.default_rng(0).normal(size=(rows, 3)))
+    blocks = -(-n // rows)
+    return blocks * _time_per_call(np.multiply, (x, y), _loops_for(np.multiply, (x, y), min_time))
+
+
 def _nbytes(result) -> int:
     """Bytes of a result (an array or a tuple of arrays)."""
     return sum(np.asarray(a).nbytes for a in (result if isinstance(result, tuple) else (result,)))
@@ -404,6 +445,13 @@ def run(sizes, cases=CASES, repeats=5, min_time=0.05, markdown=False, out=sys.st
         ]
         print("\nPeak memory, (input + peak allocated) / (input + output):\n", file=out)
         print(format_table(header, rows, markdown), file=out)
+    calls = {case: kernel_calls(case, make_data(3)) for case in cases}
+    header = ["conversion", "numpy calls in its kernels"]
+    rows = [[case.name, str(count)] for case, count in calls.items()]
+    print("\nNumpy calls per block (each column operation of a kernel is one):\n", file=out)
+    print(format_table(header, rows, markdown), file=out)
+    costs = ", ".join(f"N = {format_n(n)}: {format_time(call_cost(n, min_time))}" for n in sizes)
+    print(f"\nOne such call (x * y on two columns), all blocks of N rows: {costs}", file=out)
     misses = goal_misses(timings, memory)
     print("\nGoals missed:" if misses else "\nAll goals met.", file=out)
     for miss in misses:
