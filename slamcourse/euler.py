@@ -23,7 +23,7 @@ from functools import partial
 import numpy as np
 
 from ._blocks import blockwise, cos, sin
-from ._kernels import matrix_to_euler_zyx as _matrix_to_euler_zyx_rows
+from ._kernels import matrix_to_euler_zyx as _matrix_to_euler_zyx_rows  # shared with quaternions
 from ._validation import as_array, check_positive
 from .rotation import ROTATION_TOL, as_rotation_matrix
 
