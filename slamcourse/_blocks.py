@@ -162,6 +162,13 @@ def _as_rows(a: np.ndarray, k: int, batch: tuple[int, ...], n: int) -> np.ndarra
     return a.reshape((n,) + trailing)
 
 
+def _store(results, columns, outs_trailing, block) -> None:
+    """Copy each entry of the kernel's ``results`` into its output column, rows ``block``."""
+    for cols, result, t in zip(columns, results, outs_trailing, strict=True):
+        for col, index in zip(cols, itertools.product(*map(range, t)), strict=True):
+            col[block] = _entry(result, index)
+
+
 def _blocks_of_rows(kernel, inputs, batch, outs_trailing, single):
     """Run ``kernel`` over ``BLOCK_ROWS`` rows at a time, writing into preallocated outputs."""
     n = math.prod(batch)
@@ -169,15 +176,17 @@ def _blocks_of_rows(kernel, inputs, batch, outs_trailing, single):
     outs = [np.empty((n,) + t) for t in outs_trailing]
     # out[:, i, j] for every entry (i, j), in the order of itertools.product over (i, j)
     columns = [list(o.reshape(n, math.prod(t)).T) for o, t in zip(outs, outs_trailing, strict=True)]
+    run = (lambda *block: (kernel(*block),)) if single else kernel  # a tuple of results
     with np.errstate(all="ignore"):  # rows the caller refuses afterwards may give inf or NaN
-        for start in range(0, n, BLOCK_ROWS):
-            block = slice(start, start + BLOCK_ROWS)
-            results = kernel(*(r[..., block] for r in rows))
-            for cols, result, t in zip(columns, (results,) if single else results, outs_trailing,
-                                       strict=True):
-                for col, index in zip(cols, itertools.product(*map(range, t)), strict=True):
-                    col[block] = _entry(result, index)
-    return tuple(o.reshape(batch + t)[()] for o, t in zip(outs, outs_trailing, strict=True))
+        if n <= BLOCK_ROWS:  # one block: the whole columns, without slicing them
+            _store(run(*rows), columns, outs_trailing, ...)
+        else:
+            for start in range(0, n, BLOCK_ROWS):
+                block = slice(start, start + BLOCK_ROWS)
+                _store(run(*(r[..., block] for r in rows)), columns, outs_trailing, block)
+    if len(batch) == 1:
+        return tuple(outs)
+    return tuple(o.reshape(batch + t) for o, t in zip(outs, outs_trailing, strict=True))
 
 
 def blockwise(
