@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._blocks import blockwise
-from ._validation import as_array
+from ._validation import as_array, index_text
 from .rotation import ROTATION_TOL, as_rotation_matrix
 
 _BOTTOM_ROW = np.array([0.0, 0.0, 0.0, 1.0])
@@ -39,9 +39,9 @@ def as_transform(T, name: str = "T", tol: float = ROTATION_TOL) -> np.ndarray:
     bottom_error = np.abs(T[..., 3, :] - _BOTTOM_ROW)
     if np.any(bottom_error > tol):
         index = np.unravel_index(np.argmax(bottom_error.max(axis=-1)), T.shape[:-2])
-        at = f" at index {tuple(int(i) for i in index)}" if index else ""
         raise ValueError(
-            f"{name}: expected bottom row [0, 0, 0, 1], got {T[index][3].tolist()}{at}"
+            f"{name}: expected bottom row [0, 0, 0, 1], got {T[index][3].tolist()}"
+            f"{index_text(index)}"
         )
     as_rotation_matrix(T[..., :3, :3], f"{name}[..., :3, :3]", tol)
     return T
@@ -238,9 +238,9 @@ def from_homogeneous(ph):
     w = ph[..., 3]
     if np.any(w == 0.0):
         index = tuple(int(i) for i in np.argwhere(w == 0.0)[0])
-        at = f" (first at index {index})" if index else ""
         raise ValueError(
-            f"ph: expected a non-zero last coordinate, got w = 0, a point at infinity{at}"
+            f"ph: expected a non-zero last coordinate, got w = 0, a point at infinity"
+            f"{index_text(index, first=True)}"
         )
     with np.errstate(over="ignore"):
         p = ph[..., :3] / w[..., None]
