@@ -4,6 +4,7 @@ Conventions (see ``notebooks/00_start_here.ipynb``): right-handed frames, column
 ``R_12`` maps frame-2 coordinates to frame 1 (``a_1 = R_12 a_2``); quaternions ``[w, x, y, z]``
 with the Hamilton product; Euler angles intrinsic Z-Y-X, ``R = Rz(yaw) Ry(pitch) Rx(roll)``;
 radians. Every function takes one item or a batch (leading axes broadcast), validates its input
+(real, finite numbers of the right shape: complex values are refused, not cut to their real part)
 and returns new float64 arrays.
 """
 
