@@ -412,14 +412,16 @@ def _poses(rotations):
 def _travel_cases():
     rng = np.random.default_rng(66)
     wobble = sc.rotvec_to_matrix(np.cumsum(0.2 * rng.normal(size=(12, 3)), axis=0))
-    same = sc.rotvec_to_matrix([-1.0, 0.5, 2.0])
+    # a rotation to rounding whose R^T R is diag(1, 1, 1 + 2^-51) exactly, on every machine and
+    # BLAS (the other products are exact zeros): (tr(R^T R) - 1) / 2 = 1 + 2^-52 > 1
+    same = np.diag([1.0, 1.0, 1.0 + 2.0**-52])
     return (
         ("for a full turn about z in 10 steps of 36 degrees (net rotation 0)",
          _poses(sc.rotz(np.deg2rad(np.arange(0.0, 361.0, 36.0))))),
         ("for yaw 170, 175, 180, -175, -170 degrees (across ±180)",
          _poses(sc.rotz(np.deg2rad([170.0, 175.0, 180.0, -175.0, -170.0])))),
         ("for 12 orientations about changing axes", _poses(wobble)),
-        # (tr(R^T R) - 1) / 2 rounds to 1 + 4e-16 for this R: arccos without clipping gives nan
+        # arccos without clipping gives nan here
         ("for two equal poses", _poses([same, same])),
         ("for a single pose", _poses([sc.roty(1.0)])),
     )
