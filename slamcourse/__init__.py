@@ -4,6 +4,7 @@ Conventions (see ``notebooks/00_start_here.ipynb``): right-handed frames, column
 ``R_12`` maps frame-2 coordinates to frame 1 (``a_1 = R_12 a_2``); quaternions ``[w, x, y, z]``
 with the Hamilton product; Euler angles intrinsic Z-Y-X, ``R = Rz(yaw) Ry(pitch) Rx(roll)``;
 radians. Every function takes one item or a batch (leading axes broadcast), validates its input
+(real, finite numbers of the right shape: complex values are refused, not cut to their real part)
 and returns new float64 arrays.
 """
 
@@ -29,6 +30,7 @@ from .rotation import (
     check_rotation_matrix,
     is_rotation_matrix,
     project_to_rotation,
+    rotation_residual,
     rotx,
     roty,
     rotz,
@@ -73,6 +75,7 @@ __all__ = [
     "quat_to_matrix",
     "quat_to_rotvec",
     "rotvec_to_matrix",
+    "rotation_residual",
     "rotvec_to_quat",
     "rotx",
     "roty",

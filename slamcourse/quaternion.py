@@ -29,31 +29,23 @@ from functools import partial
 
 import numpy as np
 
-from ._blocks import (
-    all_true,
-    arctan2,
-    blockwise,
-    copysign,
-    cos,
-    maximum,
-    reciprocal,
-    selection,
-    sin,
-    sqrt,
-    where,
-)
-from ._validation import as_array, check_positive, refuse_non_finite
-from .euler import LOCK_TOL, _matrix_to_euler_zyx_rows, warn_gimbal_lock
-from .rotation import ROTATION_TOL, _dot, as_rotation_matrix
-from .rotvec import (
-    _DEFAULT_AXIS,
+from . import _kernels
+from ._blocks import arctan2, blockwise, cos, maximum, reciprocal, selection, sin, sqrt
+from ._kernels import (
     SQUARES_IN_RANGE,
-    _half_angle_to_matrix_rows,
-    _quarter_angle_quat,
-    _unit_and_norm,
-    as_axis_angle,
-    as_rotvec,
+    cross,
+    dot,
+    first_component_positive,
+    squared_norm,
+    unit_and_norm,
 )
+from ._kernels import matrix_to_euler_zyx as _matrix_to_euler_zyx_rows
+from ._kernels import quat_to_matrix as _quat_to_matrix_rows
+from ._kernels import rotvec_to_quat as _rotvec_to_quat_rows
+from ._validation import all_within, as_array, check_positive, index_text, refuse_non_finite
+from .euler import LOCK_TOL, lock_result
+from .rotation import ROTATION_TOL, as_rotation_matrix
+from .rotvec import as_axis_angle, as_rotvec
 
 #: Smallest accepted quaternion norm, :math:`\sqrt{\text{smallest normal float64}}` (1.5e-154):
 #: below it :math:`|q|^2` underflows, so such a quaternion counts as zero.
@@ -85,12 +77,13 @@ def _check_norms(q, n2, name: str, allow_zero: bool = False):
     out of range (see :func:`_as_quat`); return quietly if there is none. ``n2`` may have the
     batch shape of ``q`` broadcast with other inputs. A NaN or inf in ``q`` gives a NaN or inf
     ``n2``, out of range too: it raises the ``ValueError`` of ``refuse_non_finite``."""
-    inside = (n2 >= (0.0 if allow_zero else _MIN_NORM2)) & (n2 <= _MAX_NORM2)
-    if all_true(inside):
+    smallest = 0.0 if allow_zero else _MIN_NORM2
+    if all_within(n2, smallest, _MAX_NORM2):
         return
     refuse_non_finite(q, name)
+    inside = (n2 >= smallest) & (n2 <= _MAX_NORM2)
     index = tuple(int(i) for i in np.argwhere(~inside)[0])
-    at = f" at index {index}" if index else ""
+    at = index_text(index)
     norm = math.hypot(*np.broadcast_to(q, np.shape(n2) + (4,))[index])
     if norm < MIN_NORM:
         raise ValueError(
@@ -117,39 +110,13 @@ def _inverse_rows(q, norm2):
     return [c / norm2 for c in _conjugate(q)]
 
 
-def _cross(a, b):
-    """The cross product :math:`a \\times b` of 3-vectors."""
-    ax, ay, az = a
-    bx, by, bz = b
-    return [ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx]
-
-
-def _squared_norm(q):
-    """:math:`|q|^2 = w^2 + x^2 + y^2 + z^2`."""
-    w, x, y, z = q
-    return w * w + x * x + y * y + z * z
-
-
-def _first_component_positive(q):
-    """Of ``q`` and ``-q`` (the same rotation), row by row, the one whose first non-zero
-    component is positive: the one with ``w > 0``, and when ``w = 0`` (an angle of exactly pi)
-    the one whose axis has its first non-zero component positive."""
-    w, x, y, z = q
-    first = w
-    if not all_true(w != 0.0):  # some w = 0 exactly: those rows are decided by their axis
-        first = where(w != 0.0, w, where(x != 0.0, x, where(y != 0.0, y, z)))
-    sign = copysign(1.0, first)
-    return [sign * c + 0.0 for c in q]  # + 0.0: a flipped 0 is 0, not -0
-
-
 def _product_rows(qa, qb):
     r"""Kernel: the Hamilton product :math:`[s_a s_b - v_a^T v_b,\; s_a v_b + s_b v_a +
     v_a \times v_b]`."""
     sa, va = qa[0], qa[1:]
     sb, vb = qb[0], qb[1:]
-    cross = _cross(va, vb)
-    vector = [sa * b + sb * a + c for a, b, c in zip(va, vb, cross, strict=True)]
-    return [sa * sb - _dot(va, vb), *vector]
+    vector = [sa * b + sb * a + c for a, b, c in zip(va, vb, cross(va, vb), strict=True)]
+    return [sa * sb - dot(va, vb), *vector]
 
 
 def _rotate_rows(q, p):
@@ -157,27 +124,21 @@ def _rotate_rows(q, p):
     \right)`, which equals the vector part of :math:`q [0, p] q^{-1}`, and :math:`|q|^2` (for
     the caller's check)."""
     w, v = q[0], q[1:]
-    norm2 = _squared_norm(q)
+    norm2 = squared_norm(q)
     s = 2.0 * reciprocal(norm2)  # = 2 / |q|^2 (exactly: doubling is exact)
-    t = _cross(v, p)
-    u = _cross(v, t)
+    t = cross(v, p)
+    u = cross(v, t)
     return [pi + s * (w * ti + ui) for pi, ti, ui in zip(p, t, u, strict=True)], norm2
-
-
-def _quat_to_matrix_rows(q):
-    r"""Kernel: the rotation matrix of ``q / |q|``, and :math:`|q|^2` (for the caller's check):
-    the half-angle form of Rodrigues' formula (:mod:`slamcourse.rotvec`) with ``q = [w, u]``."""
-    return _half_angle_to_matrix_rows(q[0], q[1:])
 
 
 def _quat_to_axis_angle_rows(q):
     r"""Kernel: unit axis and angle in [0, pi]: :math:`\theta = 2 \operatorname{atan2}(|v|, w)`
     after flipping to ``w >= 0``, :math:`n = v / |v|` (``DEFAULT_AXIS`` when ``v = 0``)."""
-    q = _first_component_positive(q)
-    unit, norm_v = _unit_and_norm(q[1:])
+    q = first_component_positive(q)
+    unit, norm_v = unit_and_norm(q[1:])
     angle = 2.0 * arctan2(norm_v, q[0])
     has_axis = selection(norm_v > 0.0)  # a no-op when every row has an axis
-    return [has_axis(c, d) for c, d in zip(unit, _DEFAULT_AXIS, strict=True)], angle
+    return [has_axis(c, d) for c, d in zip(unit, _kernels.DEFAULT_AXIS, strict=True)], angle
 
 
 def _quat_to_rotvec_rows(q):
@@ -186,20 +147,10 @@ def _quat_to_rotvec_rows(q):
     return [angle * c for c in axis]
 
 
-def _rotvec_to_quat_rows(v):
-    r"""Kernel: :math:`q = [\cos(\theta/2),\; \frac{\sin(\theta/2)}{\theta} v]` with
-    :math:`\theta = |v|`, from :math:`\tau = \tan(\theta/4)` as in Rodrigues' formula (see
-    :mod:`slamcourse.rotvec`): :math:`q = [1 - \tau^2,\; \frac{2\tau}{\theta} v]
-    / (1 + \tau^2)`."""
-    w, u, tau = _quarter_angle_quat(v)
-    scale = 1.0 + tau * tau
-    return [w / scale, *(c / scale for c in u)]
-
-
 def _axis_angle_to_quat_rows(axis, angle):
     r"""Kernel: :math:`q = [\cos(\theta/2),\; \sin(\theta/2)\, a / |a|]` for axes ``a`` (a zero
     axis, allowed with the angle 0, gives ``[1, 0, 0, 0]``)."""
-    n, _ = _unit_and_norm(axis)
+    n, _ = unit_and_norm(axis)
     half = 0.5 * angle
     sin_half = sin(half)
     return [cos(half), *(sin_half * c for c in n)]
@@ -236,8 +187,8 @@ def _matrix_to_quat_rows(R):
     w_or_x, y_or_z = selection(ww >= xx), selection(yy >= zz)
     from_wx = selection(maximum(ww, xx) >= maximum(yy, zz))
     row = [from_wx(w_or_x(kw, kx), y_or_z(ky, kz)) for kw, kx, ky, kz in zip(*K, strict=True)]
-    norm = sqrt(_squared_norm(row))
-    return [c / norm for c in _first_component_positive(row)]
+    norm = sqrt(squared_norm(row))
+    return [c / norm for c in first_component_positive(row)]
 
 
 def _euler_zyx_to_quat_rows(yaw, pitch, roll):
@@ -269,7 +220,7 @@ def _slerp_rows(q0, q1, t):
     its angle in [0, pi], so the path is the shorter arc; scaling it by ``t`` and mapping it back
     with :func:`rotvec_to_quat`'s kernel is accurate when ``q0`` and ``q1`` are close.
     """
-    norm0 = sqrt(_squared_norm(q0))
+    norm0 = sqrt(squared_norm(q0))
     q0 = [c / norm0 for c in q0]
     relative = _product_rows(_conjugate(q0), q1)
     step = _rotvec_to_quat_rows([t * c for c in _quat_to_rotvec_rows(relative)])
@@ -301,6 +252,13 @@ def quat_multiply(qa, qb):
     ------
     ValueError
         If an argument does not have shape (..., 4) or is not finite.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> i, j = [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]
+    >>> sc.quat_multiply(i, j), sc.quat_multiply(j, i)  # ij = k, ji = -k
+    (array([0., 0., 0., 1.]), array([ 0.,  0.,  0., -1.]))
     """
     qa, qb = as_array(qa, "qa", (4,)), as_array(qb, "qb", (4,))
     return blockwise(_product_rows, [(qa, 1), (qb, 1)], (4,))
@@ -322,6 +280,12 @@ def quat_conjugate(q):
     ------
     ValueError
         If ``q`` does not have shape (..., 4) or is not finite.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> sc.quat_conjugate([1.0, 2.0, 3.0, 4.0])
+    array([ 1., -2., -3., -4.])
     """
     return blockwise(_conjugate, [(as_array(q, "q", (4,)), 1)], (4,))
 
@@ -343,6 +307,14 @@ def quat_norm(q):
     ------
     ValueError
         If ``q`` does not have shape (..., 4), is not finite, or its norm exceeds ``MAX_NORM``.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> float(sc.quat_norm([1.0, 2.0, 2.0, 4.0]))
+    5.0
+    >>> sc.quat_norm(np.zeros((2, 4)))
+    array([0., 0.])
     """
     _, n2 = _as_quat(q, "q", allow_zero=True)
     return np.sqrt(n2)[()]
@@ -365,6 +337,12 @@ def quat_normalize(q):
     ------
     ValueError
         On a wrong shape, non-finite values, or a zero quaternion (norm below ``MIN_NORM``).
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> sc.quat_normalize([1.0, 2.0, 2.0, 4.0])
+    array([0.2, 0.4, 0.4, 0.8])
     """
     q, n2 = _as_quat(q, "q")
     return q / np.sqrt(n2)[..., None]
@@ -389,6 +367,15 @@ def quat_inverse(q):
     ValueError
         On a wrong shape, non-finite values, or a zero quaternion (norm below ``MIN_NORM``),
         which has no inverse.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> q = [1.0, 2.0, 2.0, 4.0]
+    >>> sc.quat_inverse(q)
+    array([ 0.04, -0.08, -0.08, -0.16])
+    >>> sc.quat_multiply(q, sc.quat_inverse(q))
+    array([1., 0., 0., 0.])
     """
     q, n2 = _as_quat(q, "q")
     return blockwise(_inverse_rows, [(q, 1), (n2, 0)], (4,))
@@ -423,6 +410,17 @@ def quat_rotate(q, p):
     ------
     ValueError
         On wrong shapes, non-finite values or a zero quaternion.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> q = sc.axis_angle_to_quat([0.0, 0.0, 1.0], np.pi / 2)
+    >>> print(np.round(sc.quat_rotate(q, [1.0, 0.0, 0.0]), 3))
+    [0. 1. 0.]
+    >>> points = [[1.0, 0.0, 0.0], [0.0, 0.0, 2.0]]
+    >>> print(np.round(sc.quat_rotate(10 * q, points), 3))  # any non-zero scale of q
+    [[0. 1. 0.]
+     [0. 0. 2.]]
     """
     q, p = as_array(q, "q", (4,), finite=False), as_array(p, "p", (3,))
     moved, norm2 = blockwise(_rotate_rows, [(q, 1), (p, 1)], [(3,), ()])
@@ -459,6 +457,12 @@ def axis_angle_to_quat(axis, angle):
     ------
     ValueError
         On wrong shapes, non-finite values, or a zero axis with a non-zero angle.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.axis_angle_to_quat([0.0, 0.0, 2.0], np.pi / 2), 6))
+    [0.707107 0.       0.       0.707107]
     """
     axis, angle = as_axis_angle(axis, angle)
     return blockwise(_axis_angle_to_quat_rows, [(axis, 1), (angle, 0)], (4,))
@@ -497,6 +501,13 @@ def quat_to_axis_angle(q):
     ------
     ValueError
         On a wrong shape, non-finite values or a zero quaternion.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> axis, angle = sc.quat_to_axis_angle([0.0, 0.0, 0.0, -2.0])  # pi about -z
+    >>> print(np.round(axis, 3), round(float(angle), 6))
+    [0. 0. 1.] 3.141593
     """
     q, _ = _as_quat(q, "q")
     return blockwise(_quat_to_axis_angle_rows, [(q, 1)], [(3,), ()])
@@ -506,14 +517,13 @@ def rotvec_to_quat(v):
     r"""Unit quaternion of rotation vectors ``v = θ n``:
     :math:`q = [\cos(\theta/2),\; \tfrac{\sin(\theta/2)}{\theta}\, v]`, :math:`\theta = |v|`.
 
-    It is computed from one tangent, :math:`\tau = \tan(\theta/4)`: the tangent half-angle
-    identities give :math:`q = [1 - \tau^2,\; \kappa v] / (1 + \tau^2)` with
-    :math:`\kappa = 2\tau/\theta`. Written in ``v`` rather than ``n`` there is no axis to
-    normalise; below a quarter angle of ``slamcourse.rotvec.TAYLOR_THRESHOLD`` = 1e-4 rad the
-    factor :math:`\kappa` comes from its Taylor series :math:`\tfrac{1}{2} + (\theta/4)^2/6`,
-    so ``v = 0`` gives ``[1, 0, 0, 0]`` exactly and tiny vectors are accurate to rounding. This
-    is the quaternion of :func:`slamcourse.rotvec_to_matrix` (one kernel for both). Vectors
-    longer than pi give ``w < 0`` (not flipped).
+    Written in ``v`` rather than ``n`` there is no axis to normalise; below a half angle of
+    ``slamcourse.rotvec.TAYLOR_THRESHOLD`` = 1e-4 rad the factor
+    :math:`\kappa = \sin(\theta/2)/\theta` comes from its Taylor series
+    :math:`\tfrac{1}{2} - \theta^2/48`, so ``v = 0`` gives ``[1, 0, 0, 0]`` exactly and tiny
+    vectors are accurate to rounding. This is the quaternion of
+    :func:`slamcourse.rotvec_to_matrix` (one kernel for both). Vectors longer than pi give
+    ``w < 0`` (not flipped).
 
     Parameters
     ----------
@@ -530,6 +540,14 @@ def rotvec_to_quat(v):
     ValueError
         If ``v`` does not have shape (..., 3), is not finite, or has a component beyond
         ``MAX_ROTVEC_NORM``.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.rotvec_to_quat([0.0, 0.0, np.pi / 2]), 6))
+    [0.707107 0.       0.       0.707107]
+    >>> sc.rotvec_to_quat([0.0, 0.0, 0.0])
+    array([1., 0., 0., 0.])
     """
     return blockwise(_rotvec_to_quat_rows, [(as_rotvec(v), 1)], (4,))
 
@@ -563,6 +581,12 @@ def quat_to_rotvec(q):
     ------
     ValueError
         On a wrong shape, non-finite values or a zero quaternion.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.quat_to_rotvec([-0.5, 0.5, 0.5, 0.5]), 6))  # w < 0: flipped first
+    [-1.2092 -1.2092 -1.2092]
     """
     q, _ = _as_quat(q, "q")
     return blockwise(_quat_to_rotvec_rows, [(q, 1)], (3,))
@@ -600,6 +624,14 @@ def quat_to_matrix(q):
     ------
     ValueError
         On a wrong shape, non-finite values or a zero quaternion.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.quat_to_matrix([1.0, 0.0, 0.0, 1.0]), 3))  # norm sqrt(2): pi/2 about z
+    [[ 0. -1.  0.]
+     [ 1.  0.  0.]
+     [ 0.  0.  1.]]
     """
     q = as_array(q, "q", (4,), finite=False)  # NaN and inf fail the norm check
     R, norm2 = blockwise(_quat_to_matrix_rows, [(q, 1)], [(3, 3), ()])
@@ -639,6 +671,14 @@ def matrix_to_quat(R, tol: float = ROTATION_TOL):
     ValueError
         If ``R`` is not a (batch of) rotation matrix: see
         :func:`slamcourse.rotation.check_rotation_matrix`.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.matrix_to_quat(sc.rotz(np.pi / 2)), 6))
+    [0.707107 0.       0.       0.707107]
+    >>> sc.matrix_to_quat(np.diag([1.0, -1.0, -1.0]))  # pi about x: w = 0
+    array([0., 1., 0., 0.])
     """
     R = as_rotation_matrix(R, "R", tol)
     return blockwise(_matrix_to_quat_rows, [(R, 2)], (4,))
@@ -676,19 +716,28 @@ def euler_zyx_to_quat(yaw, pitch, roll):
     ------
     ValueError
         If an angle is not finite or the shapes do not broadcast.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> q = sc.euler_zyx_to_quat(0.3, 0.2, 0.1)
+    >>> R = sc.euler_zyx_to_matrix(0.3, 0.2, 0.1)
+    >>> bool(np.allclose(sc.quat_to_matrix(q), R, rtol=0, atol=1e-15))
+    True
     """
     yaw, pitch, roll = as_array(yaw, "yaw"), as_array(pitch, "pitch"), as_array(roll, "roll")
     return blockwise(_euler_zyx_to_quat_rows, [(yaw, 0), (pitch, 0), (roll, 0)], (4,))
 
 
-def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
+def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL, *, return_lock: bool = False):
     r"""Intrinsic Z-Y-X Euler angles (yaw, pitch, roll) of quaternions.
 
     The angles are those of :func:`slamcourse.matrix_to_euler_zyx` applied to
     ``quat_to_matrix(q)``: one consistent extraction for both (the same kernel, run block by
     block on the matrix of each quaternion), with the same ranges and the same gimbal-lock
-    handling (roll = 0 and a :class:`slamcourse.GimbalLockWarning` at pitch = ±90°). Any
-    non-zero scale of ``q`` gives the same angles.
+    handling (roll = 0 and a :class:`slamcourse.GimbalLockWarning` at pitch = ±90°, or the
+    lock flag returned with ``return_lock=True``). Any non-zero scale of ``q`` gives the same
+    angles.
 
     Parameters
     ----------
@@ -697,6 +746,8 @@ def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
     lock_tol : float, optional
         Gimbal-lock threshold on :math:`\cos\theta`, default ``1e-15`` (see
         :func:`slamcourse.matrix_to_euler_zyx`).
+    return_lock : bool, optional
+        Also return ``locked`` (and do not warn). Default False.
 
     Returns
     -------
@@ -706,6 +757,8 @@ def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
         In [-pi/2, pi/2].
     roll : numpy.ndarray, shape (...)
         In (-pi, pi]; 0 at the lock.
+    locked : numpy.bool_ or numpy.ndarray of bool, shape (...)
+        Only with ``return_lock=True``: whether each quaternion is at the lock.
 
     Raises
     ------
@@ -715,14 +768,24 @@ def quat_to_euler_zyx(q, lock_tol: float = LOCK_TOL):
     Warns
     -----
     GimbalLockWarning
-        If any quaternion is at the lock.
+        If any quaternion is at the lock (not with ``return_lock=True``).
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> yaw, pitch, roll = sc.quat_to_euler_zyx(sc.euler_zyx_to_quat(0.3, 0.2, 0.1))
+    >>> print(round(float(yaw), 6), round(float(pitch), 6), round(float(roll), 6))
+    0.3 0.2 0.1
+    >>> q = sc.euler_zyx_to_quat(0.3, -np.pi / 2, 0.1)  # at gimbal lock: only yaw + roll
+    >>> *angles, locked = sc.quat_to_euler_zyx(q, return_lock=True)
+    >>> print(np.round(angles, 6), bool(locked))
+    [ 0.4      -1.570796  0.      ] True
     """
     q = as_array(q, "q", (4,), finite=False)  # NaN and inf fail the norm check
     kernel = partial(_quat_to_euler_zyx_rows, lock_tol=check_positive(lock_tol, "lock_tol"))
     yaw, pitch, roll, locked, norm2 = blockwise(kernel, [(q, 1)], [(), (), (), (), ()])
     _check_norms(q, norm2, "q")
-    warn_gimbal_lock(locked, "quaternions", lock_tol)
-    return yaw, pitch, roll
+    return lock_result(yaw, pitch, roll, locked, "quaternions", lock_tol, return_lock)
 
 
 def quat_slerp(q0, q1, t):
@@ -762,6 +825,17 @@ def quat_slerp(q0, q1, t):
     ------
     ValueError
         On wrong shapes, non-finite values or a zero quaternion.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> q0, q1 = [1.0, 0.0, 0.0, 0.0], sc.axis_angle_to_quat([0.0, 0.0, 1.0], np.pi / 2)
+    >>> print(np.round(sc.quat_slerp(q0, q1, [0.0, 0.5, 1.0]), 6))
+    [[1.       0.       0.       0.      ]
+     [0.92388  0.       0.       0.382683]
+     [0.707107 0.       0.       0.707107]]
+    >>> print(np.round(sc.quat_to_rotvec(sc.quat_slerp(q0, q1, 0.5)), 6))  # half way: pi/4 about z
+    [0.       0.       0.785398]
     """
     q0, _ = _as_quat(q0, "q0")
     q1, _ = _as_quat(q1, "q1")

@@ -13,12 +13,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._blocks import all_true, blockwise, sqrt
-from ._validation import as_array, check_positive, refuse_non_finite
+from ._blocks import blockwise, sqrt
+from ._kernels import cross, dot
+from ._validation import all_within, as_array, check_positive, index_text, refuse_non_finite
 
 #: Default largest accepted :math:`\lVert R^T R - I \rVert_F`. A matrix built in float64 is
 #: orthogonal to about 1e-15; 1e-6 also accepts matrices printed with 7 significant digits.
 ROTATION_TOL = 1e-6
+
+_SMALLEST_POSITIVE = float(np.nextafter(0.0, 1.0))  # det > 0 is det >= this
 
 
 def _elementary_rotation(angle, axis: int) -> np.ndarray:
@@ -51,6 +54,16 @@ def rotx(a):
     Returns
     -------
     numpy.ndarray, shape ``a.shape + (3, 3)``
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.rotx(np.pi / 2), 3))
+    [[ 1.  0.  0.]
+     [ 0.  0. -1.]
+     [ 0.  1.  0.]]
+    >>> sc.rotx([0.1, 0.2]).shape
+    (2, 3, 3)
     """
     return _elementary_rotation(a, 0)
 
@@ -69,6 +82,14 @@ def roty(a):
     Returns
     -------
     numpy.ndarray, shape ``a.shape + (3, 3)``
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.roty(np.pi / 2), 3))
+    [[ 0.  0.  1.]
+     [ 0.  1.  0.]
+     [-1.  0.  0.]]
     """
     return _elementary_rotation(a, 1)
 
@@ -87,13 +108,18 @@ def rotz(a):
     Returns
     -------
     numpy.ndarray, shape ``a.shape + (3, 3)``
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> print(np.round(sc.rotz(np.pi / 2), 3))
+    [[ 0. -1.  0.]
+     [ 1.  0.  0.]
+     [ 0.  0.  1.]]
+    >>> print(np.round(sc.rotz(np.pi / 2) @ [1.0, 0.0, 0.0], 3))
+    [0. 1. 0.]
     """
     return _elementary_rotation(a, 2)
-
-
-def _dot(a, b):
-    """The dot product :math:`a^T b` of 3-vectors given entry by entry, ``(x, y, z)``."""
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 def _orthogonality_and_det_rows(R):
@@ -103,36 +129,26 @@ def _orthogonality_and_det_rows(R):
     :math:`c_i \cdot c_j`; the determinant is the triple product :math:`c_0 \cdot (c_1 \times c_2)`.
     """
     c0, c1, c2 = ((R[0][j], R[1][j], R[2][j]) for j in range(3))
-    e00, e11, e22 = _dot(c0, c0) - 1.0, _dot(c1, c1) - 1.0, _dot(c2, c2) - 1.0
-    e01, e02, e12 = _dot(c0, c1), _dot(c0, c2), _dot(c1, c2)
+    e00, e11, e22 = dot(c0, c0) - 1.0, dot(c1, c1) - 1.0, dot(c2, c2) - 1.0
+    e01, e02, e12 = dot(c0, c1), dot(c0, c2), dot(c1, c2)
     off_diagonal = e01 * e01 + e02 * e02 + e12 * e12
     residual = sqrt(e00 * e00 + e11 * e11 + e22 * e22 + 2.0 * off_diagonal)
-    cross = (
-        c1[1] * c2[2] - c1[2] * c2[1],
-        c1[2] * c2[0] - c1[0] * c2[2],
-        c1[0] * c2[1] - c1[1] * c2[0],
-    )
-    return residual, _dot(c0, cross)
-
-
-def _index_text(batch_index: tuple[int, ...]) -> str:
-    """Say which matrix of a batch is meant ("" for a single matrix)."""
-    return f" at index {tuple(int(i) for i in batch_index)}" if batch_index else ""
+    return residual, dot(c0, cross(c1, c2))
 
 
 def _rotation_failure(R: np.ndarray, name: str, tol: float) -> str | None:
     """The reason the worst matrix of ``R`` is not a rotation within ``tol``, or None if all are.
     A NaN or inf fails both tests: it raises the ``ValueError`` of ``refuse_non_finite``."""
     residual, det = blockwise(_orthogonality_and_det_rows, [(R, 2)], [(), ()])
-    if all_true(residual <= tol) and all_true(det > 0):  # the common case, in two passes
-        return None
+    if all_within(residual, high=tol) and all_within(det, low=_SMALLEST_POSITIVE):
+        return None  # the common case, in two reductions (a NaN fails both)
     refuse_non_finite(R, name)
     residual, det = np.asarray(residual), np.asarray(det)
     worst = np.unravel_index(np.argmax(residual), residual.shape)
     if residual[worst] > tol:
         return (
             f"expected a rotation matrix (R^T R = I), got ||R^T R - I||_F = {residual[worst]:.3g}"
-            f" > tol = {tol:g}{_index_text(worst)} (det = {det[worst]:.6g})"
+            f" > tol = {tol:g}{index_text(worst)} (det = {det[worst]:.6g})"
         )
     reflections = det < 0
     if np.any(reflections):
@@ -140,7 +156,7 @@ def _rotation_failure(R: np.ndarray, name: str, tol: float) -> str | None:
         count = f" ({np.count_nonzero(reflections)} of {det.size})" if det.ndim else ""
         return (
             f"expected a rotation matrix (det R = +1), got det R = {det[first]:.6g}: "
-            f"a reflection{_index_text(first)}{count}"
+            f"a reflection{index_text(first)}{count}"
         )
     return None
 
@@ -175,6 +191,18 @@ def as_rotation_matrix(R, name: str = "R", tol: float = ROTATION_TOL) -> np.ndar
         Naming ``name``, the failed property and by how much: the shape, the first non-finite
         value, the largest :math:`\lVert R^T R - I \rVert_F` of the batch (with its index), or
         the determinant of the first reflection (with its index and how many there are).
+
+    Examples
+    --------
+    >>> from slamcourse.rotation import as_rotation_matrix
+    >>> as_rotation_matrix(np.eye(3), "R_wc")
+    array([[1., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 1.]])
+    >>> as_rotation_matrix(2 * np.eye(3), "R_wc")
+    Traceback (most recent call last):
+    ...
+    ValueError: R_wc: expected a rotation matrix (R^T R = I), got ||R^T R - I||_F = 5.2 > ...
     """
     R = as_array(R, name, (3, 3), finite=False)  # NaN and inf fail the rotation test
     tol = check_positive(tol, "tol")
@@ -208,6 +236,18 @@ def check_rotation_matrix(R, tol: float = ROTATION_TOL) -> np.ndarray:
         Saying which property fails and by how much: wrong shape, non-finite values,
         :math:`\lVert R^T R - I \rVert_F >` ``tol`` (the worst matrix of a batch, with its
         index), or :math:`\det R = -1` (a reflection).
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> sc.check_rotation_matrix(np.eye(3))
+    array([[1., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 1.]])
+    >>> sc.check_rotation_matrix(np.diag([1.0, 1.0, -1.0]))
+    Traceback (most recent call last):
+    ...
+    ValueError: R: expected a rotation matrix (det R = +1), got det R = -1: a reflection
     """
     return as_rotation_matrix(R, "R", tol)
 
@@ -233,11 +273,55 @@ def is_rotation_matrix(R, tol: float = ROTATION_TOL):
     ValueError
         If ``R`` does not have shape (..., 3, 3) or holds NaN or inf (those are not a question
         of being a rotation but of bad input).
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> sc.is_rotation_matrix(np.stack([np.eye(3), np.diag([1.0, 1.0, -1.0]), 2 * np.eye(3)]))
+    array([ True, False, False])
     """
     R = as_array(R, "R", (3, 3))
     tol = check_positive(tol, "tol")
-    residual, det = blockwise(_orthogonality_and_det_rows, [(R, 2)], [(), ()])
+    residual, det = rotation_residual(R)
     return (residual <= tol) & (det > 0)
+
+
+def rotation_residual(R):
+    r"""How far matrices are from rotations: :math:`\lVert R^T R - I \rVert_F` and
+    :math:`\det R`, the two numbers every check of slamcourse compares.
+
+    With the columns :math:`c_0, c_1, c_2` of ``R``, :math:`R^T R` has the entries
+    :math:`c_i \cdot c_j` and :math:`\det R = c_0 \cdot (c_1 \times c_2)`. A rotation has
+    residual 0 and determinant +1; one built in float64 has a residual of a few 1e-16.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Any finite real matrices.
+
+    Returns
+    -------
+    residual : numpy.ndarray, shape (...)
+        :math:`\lVert R^T R - I \rVert_F` (Frobenius norm), per matrix.
+    det : numpy.ndarray, shape (...)
+        :math:`\det R`, per matrix.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` does not have shape (..., 3, 3) or holds NaN or inf.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> residual, det = sc.rotation_residual(np.diag([1.0, 1.0, -1.0]))
+    >>> float(residual), float(det)
+    (0.0, -1.0)
+    >>> residual, det = sc.rotation_residual(np.diag([1.0, 2.0, 1.0]))
+    >>> float(residual), float(det)
+    (3.0, 2.0)
+    """
+    return blockwise(_orthogonality_and_det_rows, [(as_array(R, "R", (3, 3)), 2)], [(), ()])
 
 
 def project_to_rotation(M):
@@ -264,6 +348,14 @@ def project_to_rotation(M):
     numpy.ndarray, shape (..., 3, 3)
         Rotation matrices. A rotation comes back unchanged to rounding. If ``M`` has rank 1 or
         0 the nearest rotation is not unique and one of them is returned.
+
+    Examples
+    --------
+    >>> import slamcourse as sc
+    >>> M = sc.rotz(0.3) + 1e-3 * np.ones((3, 3))  # drifted from SO(3)
+    >>> R = sc.project_to_rotation(M)
+    >>> bool(sc.is_rotation_matrix(R, tol=1e-14)), bool(np.abs(R - sc.rotz(0.3)).max() < 2e-3)
+    (True, True)
     """
     M = as_array(M, "M", (3, 3))
     U, _, Vt = np.linalg.svd(M)
