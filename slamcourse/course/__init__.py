@@ -1,4 +1,5 @@
 """The course tooling: the command line (:mod:`~slamcourse.course.cli`), the build of the
-notebooks, the static site, the student's work folder, the first cell of every notebook and the
-environment check. Not needed to use the maths of :mod:`slamcourse`.
+notebooks, the static site, the student's work folder, the first cell of every notebook, the
+environment check and the grader of a class's notebooks. Not needed to use the maths of
+:mod:`slamcourse`.
 """
