@@ -24,12 +24,12 @@ from __future__ import annotations
 
 import os
 import sys
-import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 from .grade_notebook import Grade, Job, Result, grade_notebook, load_course
 from .grade_report import write_outputs
+from .progress import progress
 
 SKIPPED_FOLDERS = ("solutions",)
 DEFAULT_TIMEOUT = 120.0
@@ -83,32 +83,11 @@ def find_jobs(paths: list[str], timeout: float) -> list[Job]:
     return jobs
 
 
-class Progress:
-    """A progress bar on a terminal, else one line per graded notebook."""
-
-    WIDTH = 30
-
-    def __init__(self, total: int, stream=None):
-        self.total, self.done, self.began = total, 0, time.monotonic()
-        self.stream = stream or sys.stderr
-        self.bar = self.stream.isatty()
-
-    def step(self, result: Result) -> None:
-        """Count ``result`` as graded and show it."""
-        self.done += 1
-        job = result.job
-        if not self.bar:
-            correct = sum(g.status == "correct" for g in result.grades)
-            said = result.note or f"{correct} of {len(result.grades)} correct"
-            print(f"[{self.done}/{self.total}] {job.submission} {job.notebook}: {said}",
-                  file=self.stream, flush=True)
-            return
-        elapsed = time.monotonic() - self.began
-        left = elapsed / self.done * (self.total - self.done)
-        filled = round(self.WIDTH * self.done / self.total)
-        print(f"\r[{'#' * filled}{'.' * (self.WIDTH - filled)}] {self.done}/{self.total} "
-              f"notebooks, {elapsed:.0f} s, about {left:.0f} s left ",
-              end="\n" if self.done == self.total else "", file=self.stream, flush=True)
+def describe(result: Result) -> str:
+    """How the progress report names a graded notebook: ``alice 01_x.ipynb: 3 of 4 correct``."""
+    correct = sum(g.status == "correct" for g in result.grades)
+    said = result.note or f"{correct} of {len(result.grades)} correct"
+    return f"{result.job.submission} {result.job.notebook}: {said}"
 
 
 def _failed(job: Job, error: BaseException) -> Result:
@@ -118,21 +97,31 @@ def _failed(job: Job, error: BaseException) -> Result:
                   failed=True)
 
 
-def grade_all(jobs: list[Job], n_jobs: int, progress: Progress | None = None) -> list[Result]:
-    """Grade every job with ``n_jobs`` kernels at once; results in the order of ``jobs``."""
+def _as_graded(futures: dict, jobs: list[Job]):
+    """``(number, result)`` of each job as its notebook is graded (a failure is a result too)."""
+    for future in as_completed(futures):
+        number = futures[future]
+        try:
+            yield number, future.result()
+        except Exception as exc:  # noqa: BLE001 (one broken notebook must not stop the run)
+            yield number, _failed(jobs[number], exc)
+
+
+def grade_all(jobs: list[Job], n_jobs: int, stream=None) -> list[Result]:
+    """Grade every job with ``n_jobs`` kernels at once; results in the order of ``jobs``.
+
+    Each notebook is reported on ``stream`` (default stderr) as it is graded, by
+    :func:`~slamcourse.course.progress.progress`: a bar on a terminal, else a line each.
+    """
     course = load_course()
     results: dict[int, Result] = {}
     with ProcessPoolExecutor(max_workers=n_jobs) as pool:
         futures = {pool.submit(grade_notebook, job, course): number
                    for number, job in enumerate(jobs)}
-        for future in as_completed(futures):
-            number = futures[future]
-            try:
-                results[number] = future.result()
-            except Exception as exc:  # noqa: BLE001 (one broken notebook must not stop the run)
-                results[number] = _failed(jobs[number], exc)
-            if progress:
-                progress.step(results[number])
+        graded = progress(_as_graded(futures, jobs), len(jobs), "grade",
+                          lambda item: describe(item[1]), stream)
+        for number, result in graded:
+            results[number] = result
     return [results[number] for number in range(len(jobs))]
 
 
@@ -159,7 +148,7 @@ def run(args) -> int:
     except UsageError as exc:
         print(f"slamcourse grade: {exc}", file=sys.stderr)
         return 2
-    results = grade_all(jobs, args.jobs, Progress(len(jobs)))
+    results = grade_all(jobs, args.jobs)
     out = Path(args.out)
     write_outputs(out, results)
     graded = sum(bool(r.grades) for r in results)

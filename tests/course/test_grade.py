@@ -313,22 +313,20 @@ def test_check_calls_and_expected_exercises():
     assert course.answers["01.3"] == "vee"
 
 
-def test_progress_is_a_bar_on_a_terminal_and_lines_elsewhere(capsys):
-    class Terminal(io.StringIO):
-        def isatty(self):
-            return True
-
+def test_progress_names_each_graded_notebook_and_its_score():
     job = Job("x.ipynb", "alice", "01_x.ipynb", 5)
-    result = Result(job, [Grade("alice", "01_x.ipynb", "01.1", "correct")])
-    terminal, log = Terminal(), io.StringIO()
-    for stream in (terminal, log):
-        progress = grade.Progress(2, stream)
-        progress.step(result)
-        progress.step(result)
-    assert terminal.getvalue().startswith("\r[###############...............] 1/2 notebooks")
-    assert terminal.getvalue().endswith("\n") and terminal.getvalue().count("\n") == 1
-    assert log.getvalue().splitlines() == ["[1/2] alice 01_x.ipynb: 1 of 1 correct",
-                                           "[2/2] alice 01_x.ipynb: 1 of 1 correct"]
+    graded = Result(job, [Grade("alice", "01_x.ipynb", "01.1", "correct"),
+                          Grade("alice", "01_x.ipynb", "01.2", "wrong")])
+    assert grade.describe(graded) == "alice 01_x.ipynb: 1 of 2 correct"
+    noted = Result(job, [], note="no exercises of this course")
+    assert grade.describe(noted) == "alice 01_x.ipynb: no exercises of this course"
+
+
+def test_grading_reports_each_notebook_as_it_is_graded(tmp_path):
+    notebook = _write(tmp_path / "alice" / "01_points_vectors_frames.ipynb", _notebook("1 + 1"))
+    log = io.StringIO()
+    [result] = grade.grade_all([Job(str(notebook), "alice", notebook.name, 60)], 1, log)
+    assert log.getvalue() == f"grade 1/1 {grade.describe(result)}\n"
 
 
 def test_spreadsheet_formulas_are_defused():
