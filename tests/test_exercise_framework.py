@@ -273,3 +273,15 @@ def test_introspecting_a_blocked_function_is_no_use(shortcut_example):
 
     assert fw.run_check("99.3", introspecting).status == "correct"
     assert "calls numpy.linalg.inv.__call__" not in fw.run_check("99.3", np.linalg.inv)
+
+
+def test_a_mistake_with_its_own_tolerance_is_recognised_beyond_the_checks_tolerance():
+    loose = fw.Mistake(1.0 + 1e-8, "an unstable formula", "use the stable one", "unstable",
+                       tol=1e-6)
+    with pytest.raises(fw.NotYetRight) as wrong:
+        fw.diagnose(1.0 + 3e-8, 0.0, [loose], "for v", tol=1e-12)
+    assert wrong.value.mistake == "unstable"
+    strict = fw.Mistake(1.0 + 1e-8, "an unstable formula", "use the stable one", "unstable")
+    with pytest.raises(fw.NotYetRight) as wrong:
+        fw.diagnose(1.0 + 3e-8, 0.0, [strict], "for v", tol=1e-12)
+    assert wrong.value.mistake is None  # not recognised within the check's own 1e-12

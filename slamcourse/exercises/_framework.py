@@ -198,13 +198,17 @@ class Mistake:
     """A typical wrong answer: what it would give, what to tell, a hint, and its name.
 
     ``name`` is the short label a teacher's class report groups answers by; without one, the
-    diagnosis is the name.
+    diagnosis is the name. ``tol``, if given, is the absolute tolerance within which an answer is
+    recognised as this mistake, for a mistake that differs from the right answer by less than
+    the check's own tolerance would allow for (an unstable formula, off by 1e-8 where the right
+    one is good to 1e-12); without one, :func:`diagnose`'s tolerance.
     """
 
     value: object
     diagnosis: str
     hint: str
     name: str | None = None
+    tol: float | None = None
 
     @property
     def label(self) -> str:
@@ -230,12 +234,12 @@ def diagnose(got, expected, mistakes: Sequence[Mistake], where: str, tol: float 
     where : str
         The case, for the generic diagnosis ("for v = [0, 0, 1]").
     tol : float
-        Absolute tolerance of every comparison.
+        Absolute tolerance of every comparison (of a mistake's, unless it has its own).
     """
     if close(got, expected, tol):
         return
     for mistake in mistakes:
-        if close(got, mistake.value, tol):
+        if close(got, mistake.value, tol if mistake.tol is None else mistake.tol):
             raise NotYetRight(mistake.diagnosis, mistake.hint, mistake.label)
     raise NotYetRight(f"wrong {where}: expected {fmt(expected)}, got {fmt(got)}")
 

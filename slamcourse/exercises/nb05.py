@@ -7,6 +7,8 @@ the student's answer on several cases, the first of which separates every catalo
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 import slamcourse as sc
@@ -17,7 +19,6 @@ from ._framework import (
     NotYetRight,
     as_result_array,
     call,
-    close,
     diagnose,
     exercise,
     fmt,
@@ -280,11 +281,18 @@ def _diagnose_up_to_sign(got, expected, mistakes, where, tol):
     """:func:`diagnose` for quaternions, which are right up to sign (q and -q: one rotation)."""
     sign = 1.0 if np.dot(got, expected) >= 0 else -1.0
     diagnose(sign * got, expected,
-             [Mistake(sign * m.value, m.diagnosis, m.hint, m.name) for m in mistakes], where, tol)
+             [dataclasses.replace(m, value=sign * m.value) for m in mistakes], where, tol)
 
 
-def _shepperd_mistakes(R, q, where):
+def _shepperd_mistakes(R, q, got, where):
+    off = min(np.abs(got - q).max(), np.abs(got + q).max())
     return [
+        Mistake(_textbook_quat(R),
+                f"{where}: your quaternion is {fmt(off)} off: you used the trace branch, "
+                "q0 = sqrt(tr R + 1) / 2, a cancellation near θ = pi, and the vector part "
+                "divides by that small q0",
+                "compute all four 4 q_i^2 from the diagonal and start from the largest",
+                "trace branch only", tol=1e-6),
         Mistake(sc.quat_conjugate(q),
                 f"{where}: you returned the conjugate q*, the quaternion of R^T: the signs of "
                 "the off-diagonal differences are swapped",
@@ -314,16 +322,7 @@ def _check_shepperd(answer):
         got = call(f, R)
         if np.all(np.isfinite(np.asarray(got, dtype=float))):
             got = as_result_array(got, (4,), f"quat_from_matrix(R) {where}")
-            textbook = _textbook_quat(R)
-            if (not close(got, q, 1e-12) and not close(got, -q, 1e-12)
-                    and (close(got, textbook, 1e-6) or close(got, -textbook, 1e-6))):
-                raise NotYetRight(f"{where}: your quaternion is {fmt(np.abs(got - q).max())} "
-                                  "off: you used the trace branch, q0 = sqrt(tr R + 1) / 2, a "
-                                  "cancellation near θ = pi, and the vector part divides by "
-                                  "that small q0",
-                                  "compute all four 4 q_i^2 from the diagonal and start from "
-                                  "the largest", "trace branch only")
-            _diagnose_up_to_sign(got, q, _shepperd_mistakes(R, q, where), where, tol=1e-12)
+            _diagnose_up_to_sign(got, q, _shepperd_mistakes(R, q, got, where), where, tol=1e-12)
         else:
             raise NotYetRight(f"{where}: your quaternion contains NaN or inf: "
                               f"{fmt(np.asarray(got, dtype=float))}, a division by a q_i that "
