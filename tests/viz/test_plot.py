@@ -20,20 +20,6 @@ from slamcourse.viz import plot  # noqa: E402
 RGB = [(1.0, 0.0, 0.0), to_rgb("green"), (0.0, 0.0, 1.0)]
 
 
-@pytest.fixture
-def ax3d():
-    ax = plot.new_3d_axes()
-    yield ax
-    plt.close(ax.figure)
-
-
-@pytest.fixture
-def ax2d():
-    ax = plot.new_2d_axes()
-    yield ax
-    plt.close(ax.figure)
-
-
 def segments3d(collection):
     """The 3D segments of a Line3DCollection (matplotlib keeps them in ``_segments3d``)."""
     return np.asarray(collection._segments3d)

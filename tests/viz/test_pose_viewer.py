@@ -11,7 +11,6 @@ from hypothesis import given  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 from scipy.spatial.transform import Rotation  # noqa: E402
 
-from slamcourse.viz import plot  # noqa: E402
 from slamcourse.viz.pose_viewer import (  # noqa: E402
     SLIDER_LIMITS,
     VIEW_LIMIT,
@@ -87,13 +86,6 @@ def test_readout_html_shows_the_numbers_and_the_note():
     assert "-0.0000" not in html
     locked = pose_readout_html(pose_readout(0.0, np.pi / 2, 0.0, 0.0, 0.0, 0.0))
     assert "gimbal lock" in locked
-
-
-@pytest.fixture
-def ax3d():
-    ax = plot.new_3d_axes()
-    yield ax
-    plt.close(ax.figure)
 
 
 def test_draw_pose_draws_both_frames_and_the_translation(ax3d):
