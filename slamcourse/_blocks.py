@@ -29,7 +29,6 @@ such warnings, and :func:`reciprocal` gives the same inf.
 
 from __future__ import annotations
 
-import itertools
 import math
 from collections.abc import Callable, Sequence
 
@@ -84,6 +83,11 @@ def all_true(condition) -> bool:
     return bool(condition.all()) if isinstance(condition, np.ndarray) else bool(condition)
 
 
+def any_true(condition) -> bool:
+    """Whether ``condition`` holds in some row (for a kernel's rare branch, taken only then)."""
+    return bool(condition.any()) if isinstance(condition, np.ndarray) else bool(condition)
+
+
 def sqrt(x):
     """:math:`\\sqrt{x}`, correctly rounded (IEEE) for an array and a float alike."""
     return np.sqrt(x) if isinstance(x, np.ndarray) else math.sqrt(x)
@@ -131,16 +135,13 @@ def reciprocal(x):
 # --- running a kernel --------------------------------------------------------------------------
 
 
-def _entry(nested, index: tuple[int, ...]):
-    """``nested[i][j]...`` for ``index = (i, j, ...)``."""
-    for i in index:
-        nested = nested[i]
-    return nested
-
-
-def _rows_last(a: np.ndarray) -> np.ndarray:
-    """Rows ``a`` (n, ...) viewed with the row axis last: ``a[i][j]`` is one entry's column."""
-    return a.transpose(*range(1, a.ndim), 0)
+def _entries(nested, depth: int) -> list:
+    """The entries of a result ``nested`` ``depth`` lists deep, in row-major order."""
+    if depth == 1:
+        return list(nested)
+    return [e for part in nested for e in part] if depth == 2 else [
+        e for part in nested for e in _entries(part, depth - 1)
+    ]
 
 
 def _one_row(kernel, inputs, batch, outs_trailing, single):
@@ -154,38 +155,64 @@ def _one_row(kernel, inputs, batch, outs_trailing, single):
     return tuple(outs)
 
 
+def _rows_last(a: np.ndarray) -> np.ndarray:
+    """Rows ``a`` (n, ...) viewed with the row axis last: ``a[i][j]`` is one entry's column."""
+    return a.transpose(*range(1, a.ndim), 0)
+
+
 def _as_rows(a: np.ndarray, k: int, batch: tuple[int, ...], n: int) -> np.ndarray:
-    """Input ``a`` with ``k`` trailing axes, broadcast to ``batch`` and flattened to ``n`` rows."""
+    """Input ``a`` with ``k`` trailing axes, broadcast to ``batch`` and flattened to ``n`` rows,
+    viewed with the row axis last (:func:`_rows_last`)."""
     trailing = a.shape[a.ndim - k :]
     if a.shape[: a.ndim - k] != batch:
         a = np.broadcast_to(a, batch + trailing)
-    return a.reshape((n,) + trailing)
+    return _rows_last(a.reshape((n,) + trailing))
 
 
-def _store(results, columns, outs_trailing, block) -> None:
-    """Copy each entry of the kernel's ``results`` into its output column, rows ``block``."""
-    for cols, result, t in zip(columns, results, outs_trailing, strict=True):
-        for col, index in zip(cols, itertools.product(*map(range, t)), strict=True):
-            col[block] = _entry(result, index)
+#: Up to this many rows a block's entries are written straight into their (strided) columns of
+#: the output; beyond, through a contiguous scratch array and one transposing copy, which takes
+#: about half the time from 1e3 rows on but costs a few calls more (see benchmarks/RESULTS.md).
+FEW_ROWS = 256
+
+
+def _store(results, outs, depths, scratch, block) -> None:
+    """Copy the kernel's ``results`` into rows ``block`` of the outputs ``outs`` (n, entries).
+
+    A scalar result is one column, copied as it is. The entries of a vector or matrix result go
+    into their columns one by one for a block of up to ``FEW_ROWS`` rows; for a longer block each
+    is copied into a row of ``scratch`` (entries, rows), contiguous, and all of them from there
+    into the output in one transposing copy. An entry that is a constant (a guard's value that
+    holds in every row) is broadcast.
+    """
+    for out, result, depth in zip(outs, results, depths, strict=True):
+        if depth == 0:
+            out[block, 0] = result
+            continue
+        rows = out[block]
+        columns = rows.T if scratch is None else scratch[: rows.shape[1], : rows.shape[0]]
+        for j, entry in enumerate(_entries(result, depth)):
+            columns[j] = entry
+        if scratch is not None:
+            rows[...] = columns.T
 
 
 def _blocks_of_rows(kernel, inputs, batch, outs_trailing, single):
     """Run ``kernel`` over ``BLOCK_ROWS`` rows at a time, writing into preallocated outputs."""
     n = math.prod(batch)
-    rows = [_rows_last(_as_rows(a, k, batch, n)) for a, k in inputs]  # [i, j][rows]
-    outs = [np.empty((n,) + t) for t in outs_trailing]
-    # out[:, i, j] for every entry (i, j), in the order of itertools.product over (i, j)
-    columns = [list(o.reshape(n, math.prod(t)).T) for o, t in zip(outs, outs_trailing, strict=True)]
+    rows = [_as_rows(a, k, batch, n) for a, k in inputs]
+    outs = [np.empty((n, math.prod(t))) for t in outs_trailing]  # one column per entry
+    depths = [len(t) for t in outs_trailing]
+    scratch = None  # for blocks of more than FEW_ROWS rows: one array, reused by every block
+    if n > FEW_ROWS:
+        scratch = np.empty((max(o.shape[1] for o in outs), min(n, BLOCK_ROWS)))
     run = (lambda *block: (kernel(*block),)) if single else kernel  # a tuple of results
     with np.errstate(all="ignore"):  # rows the caller refuses afterwards may give inf or NaN
         if n <= BLOCK_ROWS:  # one block: the whole columns, without slicing them
-            _store(run(*rows), columns, outs_trailing, ...)
+            _store(run(*rows), outs, depths, scratch, slice(None))
         else:
             for start in range(0, n, BLOCK_ROWS):
                 block = slice(start, start + BLOCK_ROWS)
-                _store(run(*(r[..., block] for r in rows)), columns, outs_trailing, block)
-    if len(batch) == 1:
-        return tuple(outs)
+                _store(run(*(r[..., block] for r in rows)), outs, depths, scratch, block)
     return tuple(o.reshape(batch + t) for o, t in zip(outs, outs_trailing, strict=True))
 
 

@@ -13,6 +13,7 @@ import numpy as np
 
 from ._blocks import (
     all_true,
+    any_true,
     arctan2,
     copysign,
     cos,
@@ -132,9 +133,12 @@ def rotvec_to_quat(v):
     underflows still gives :math:`u = v/2` (the closed form would divide 0 by 0).
     """
     theta2 = dot(v, v)
-    half = 0.5 * sqrt(theta2)
-    closed_form = 0.5 * sin(half) / maximum(half, TAYLOR_THRESHOLD)
-    kappa = where(half < TAYLOR_THRESHOLD, 0.5 - theta2 / 48.0, closed_form)
+    theta = sqrt(theta2)
+    half = 0.5 * theta
+    kappa = sin(half) / maximum(theta, 2.0 * TAYLOR_THRESHOLD)  # the closed form
+    small = half < TAYLOR_THRESHOLD
+    if any_true(small):
+        kappa = where(small, 0.5 - theta2 / 48.0, kappa)
     return [cos(half), *(kappa * c for c in v)]
 
 

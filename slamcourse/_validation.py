@@ -49,7 +49,8 @@ def largest_magnitude(arr: np.ndarray) -> float:
         values = [abs(x) for x in arr.ravel().tolist()]
         return math.nan if any(map(math.isnan, values)) else max(values, default=0.0)
     # the larger of max and -min: two reductions, without an array of |x| (NaN propagates)
-    return float(np.maximum(arr.max(initial=0.0), 0.0 - arr.min(initial=0.0)))
+    largest, smallest = float(arr.max(initial=0.0)), float(arr.min(initial=0.0))
+    return largest if largest >= -smallest or math.isnan(largest) else -smallest
 
 
 def all_within(values, low: float = -math.inf, high: float = math.inf) -> bool:
@@ -61,8 +62,8 @@ def all_within(values, low: float = -math.inf, high: float = math.inf) -> bool:
     """
     if np.ndim(values) == 0:
         return bool(low <= values <= high)
-    smallest, largest = np.min(values, initial=math.inf), np.max(values, initial=-math.inf)
-    return bool(smallest >= low and largest <= high)
+    values = np.asarray(values)
+    return bool(values.min(initial=math.inf) >= low and values.max(initial=-math.inf) <= high)
 
 
 def as_array(value, name: str, trailing: tuple[int, ...] = (), finite: bool = True) -> np.ndarray:
@@ -93,6 +94,22 @@ def as_array(value, name: str, trailing: tuple[int, ...] = (), finite: bool = Tr
         If the value is not real numbers (complex values are refused, not cut to their real
         part), has the wrong trailing shape, or (with ``finite``) holds NaN or inf.
     """
+    if type(value) is np.ndarray and value.dtype == np.float64:
+        arr = value  # already what the rest would make of it: skip the conversions
+    else:
+        arr = _as_real_float64(value, name)
+    k = len(trailing)
+    if arr.ndim < k or arr.shape[arr.ndim - k :] != trailing:
+        raise ValueError(
+            f"{name}: expected shape {_shape_text(trailing)}, got {arr.shape}"
+        )
+    if finite:
+        refuse_non_finite(arr, name)
+    return arr
+
+
+def _as_real_float64(value, name: str) -> np.ndarray:
+    """``value`` as a float64 array; complex values and non-numbers raise ``ValueError``."""
     try:
         arr = np.asarray(value)
         if not np.iscomplexobj(arr):
@@ -106,13 +123,6 @@ def as_array(value, name: str, trailing: tuple[int, ...] = (), finite: bool = Tr
             f"{name}: expected real numbers, got {arr.dtype} values (largest |imaginary part| "
             f"{largest_magnitude(arr.imag):.3g})"
         )
-    k = len(trailing)
-    if arr.ndim < k or arr.shape[arr.ndim - k :] != trailing:
-        raise ValueError(
-            f"{name}: expected shape {_shape_text(trailing)}, got {arr.shape}"
-        )
-    if finite:
-        refuse_non_finite(arr, name)
     return arr
 
 
