@@ -10,8 +10,9 @@ results the same way (a matrix as a nested list of its nine entries). Each entry
   ``BLOCK_ROWS`` rows in one go, on whole-array views), so each entry is a numpy array of up to
   ``BLOCK_ROWS`` values and every step of the formula is one vectorised ufunc call; blocks keep
   the temporaries of a long formula in the CPU cache instead of streaming them through main
-  memory once per operation, and the results are copied into preallocated outputs, so a
-  conversion of N rotations needs little more memory than its input and output;
+  memory once per operation, and the results are copied into preallocated outputs (through
+  one scratch array reused by every block, see :func:`_store`), so a conversion of N rotations
+  needs little more memory than its input and output;
 - for a single item, each entry is a plain Python ``float``: the same formula then costs a few
   dozen float operations instead of a few dozen ufunc calls of about a microsecond each.
 

@@ -76,3 +76,24 @@ def test_blockwise_keeps_a_batch_of_one_and_an_empty_batch():
     assert M.shape == (1, 2, 2) and total.shape == (1,)
     M, total = blockwise(_kernel, [(np.zeros((0, 3)), 1), (np.zeros(0), 0)], [(2, 2), ()])
     assert M.shape == (0, 2, 2) and total.shape == (0,)
+
+
+def _kernel_with_a_constant(v):
+    """A kernel whose vector result has a constant entry (a guard that holds in every row)."""
+    x, y, z = v
+    return [x * y, 2.0, where(z > 10.0, z, -z)], x - z
+
+
+@pytest.mark.parametrize(
+    "n", [_blocks.FEW_ROWS, _blocks.FEW_ROWS + 1, BLOCK_ROWS, 2 * BLOCK_ROWS + 3]
+)
+def test_both_ways_of_storing_give_the_rows_bits(n):
+    """Up to FEW_ROWS rows the entries go straight into their columns, beyond through the
+    scratch array (and over several blocks, the last one short): the same bits either way."""
+    v = RNG.normal(size=(n, 3))
+    u, d = blockwise(_kernel_with_a_constant, [(v, 1)], [(3,), ()])
+    assert u.shape == (n, 3) and d.shape == (n,) and u.flags.c_contiguous
+    _same_bits(u[:, 0], v[:, 0] * v[:, 1])
+    _same_bits(u[:, 1], np.full(n, 2.0))
+    _same_bits(u[:, 2], -v[:, 2])
+    _same_bits(d, v[:, 0] - v[:, 2])
