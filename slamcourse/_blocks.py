@@ -140,9 +140,7 @@ def _entries(nested, depth: int) -> list:
     """The entries of a result ``nested`` ``depth`` lists deep, in row-major order."""
     if depth == 1:
         return list(nested)
-    return [e for part in nested for e in part] if depth == 2 else [
-        e for part in nested for e in _entries(part, depth - 1)
-    ]
+    return [e for part in nested for e in _entries(part, depth - 1)]
 
 
 def _one_row(kernel, inputs, batch, outs_trailing, single):
