@@ -12,13 +12,39 @@ import os
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 from hypothesis import settings
+
+from slamcourse.exercises import _hints, _language
+from slamcourse.viz import words
 
 settings.register_profile(
     "slamcourse", derandomize=True, deadline=None, max_examples=100, print_blob=True
 )
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "slamcourse"))
+
+
+# --- every test in a fresh kernel's state ------------------------------------------------------
+# The checks' and the views' language, exam mode and the hints given are per-process state, set
+# by ``setup(lang=...)``, ``language(...)``, ``exam_mode(...)`` and ``hint(...)`` as a notebook
+# does. Each test starts from a fresh kernel's state and leaves one, so that no test depends on
+# which tests ran before it in the same process (pytest-xdist shares a worker among many files).
+def _as_a_fresh_kernel():
+    _language.reset_language()
+    words.reset_language()
+    _hints.reset_hints()
+
+
+@pytest.fixture(autouse=True)
+def a_fresh_kernels_state(monkeypatch):
+    for variable in (_language.LANGUAGE_VARIABLE, _hints.EXAM_VARIABLE):
+        monkeypatch.delenv(variable, raising=False)
+    printing = np.get_printoptions()
+    _as_a_fresh_kernel()
+    yield
+    _as_a_fresh_kernel()
+    np.set_printoptions(**printing)
 
 
 # --- the tests that do not depend on numpy's SIMD level ------------------------------------
