@@ -73,7 +73,8 @@ jobs:
       - name: Install the newest releases instead of the pins
         run: |
           python -m pip install jupyterlab numpy matplotlib sympy nbval ipywidgets pytest \
-            hypothesis scipy mpmath threadpoolctl ruff nbclient nbformat nbconvert ipykernel
+            pytest-xdist hypothesis scipy mpmath threadpoolctl ruff nbclient nbformat nbconvert \
+            ipykernel django-static-mathjax polib build
           python -m pip install -e . --no-deps
       - name: Unit tests and notebooks (lax output comparison)
-        run: python -m pytest -p no:cacheprovider --override-ini="addopts=" --nbval-lax --nbval-current-env tests notebooks -m "not browser"
+        run: python -m pytest -p no:cacheprovider --override-ini="addopts=" -n auto --dist loadfile --nbval-lax --nbval-current-env tests notebooks -m "not browser"
