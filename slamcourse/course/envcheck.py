@@ -11,7 +11,7 @@ In a notebook::
     from slamcourse.course.envcheck import check_environment
     check_environment()
 
-prints ``all 11 packages present and recent enough``, or one line per problem and what to do.
+prints ``all 12 packages present and recent enough``, or one line per problem and what to do.
 From a shell, ``python -m slamcourse.course.envcheck`` prints the same and exits 1 if something
 is wrong.
 """
@@ -32,6 +32,7 @@ MINIMUM_VERSIONS = {
     "nbval": "0.11",
     "ipywidgets": "8.1",
     "pytest": "9.2",
+    "pytest-xdist": "3.9",
     "hypothesis": "6.173",
     "scipy": "1.17",
     "mpmath": "1.3",
@@ -39,7 +40,7 @@ MINIMUM_VERSIONS = {
 }
 
 #: Lowest Python the course runs on (``requires-python`` in pyproject.toml).
-MINIMUM_PYTHON = (3, 10)
+MINIMUM_PYTHON = (3, 11)
 
 #: What to do about any problem, from the repository root.
 FIX = "run `python -m pip install -r environment.txt` from the repository root"

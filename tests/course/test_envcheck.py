@@ -3,6 +3,7 @@
 import re
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import pytest
@@ -18,6 +19,7 @@ COURSE_PACKAGES = [
     "nbval",
     "ipywidgets",
     "pytest",
+    "pytest-xdist",
     "hypothesis",
     "scipy",
     "mpmath",
@@ -39,6 +41,12 @@ def test_every_course_package_is_checked_in_order():
 def test_minimum_is_the_major_minor_of_the_pin(name):
     pinned = pins()[name]
     assert envcheck.MINIMUM_VERSIONS[name] == ".".join(pinned.split(".")[:2])
+
+
+def test_the_lowest_python_is_the_one_pyproject_requires():
+    project = tomllib.loads((ENVIRONMENT_TXT.parent / "pyproject.toml").read_text("utf-8"))
+    lowest = re.search(r">=(\d+)\.(\d+)", project["project"]["requires-python"])
+    assert envcheck.MINIMUM_PYTHON == (int(lowest[1]), int(lowest[2]))
 
 
 @pytest.mark.parametrize(
@@ -89,7 +97,7 @@ def test_problems_listed_in_order_with_python():
         {"numpy": "2.4", "scipy": "1.17", "mpmath": "1.3"}, installed.get, python=(3, 9, 1)
     )
     assert problems == [
-        "Python 3.9 is too old (the course needs >= 3.10)",
+        "Python 3.9 is too old (the course needs >= 3.11)",
         "scipy: 1.10.0 is too old (the course needs >= 1.17)",
         "mpmath: missing (the course needs mpmath >= 1.3)",
     ]
@@ -103,7 +111,7 @@ def test_report_of_problems_ends_with_the_fix():
 
 def test_this_environment_passes(capsys):
     envcheck.check_environment()
-    assert capsys.readouterr().out == "all 11 packages present and recent enough\n"
+    assert capsys.readouterr().out == "all 12 packages present and recent enough\n"
 
 
 def test_main_exit_code_follows_problems(monkeypatch, capsys):
@@ -122,4 +130,4 @@ def test_command_line():
     run = subprocess.run(
         [sys.executable, "-m", "slamcourse.course.envcheck"], capture_output=True, text=True
     )
-    assert (run.returncode, run.stdout) == (0, "all 11 packages present and recent enough\n")
+    assert (run.returncode, run.stdout) == (0, "all 12 packages present and recent enough\n")
