@@ -43,8 +43,11 @@ jobs:
           else
             python -m playwright install chromium
           fi
-      - name: Lint
-        run: ruff check .
+      - name: Lint, format and types (as .ci/run)
+        run: |
+          ruff check .
+          ruff format --check .
+          mypy
       - name: Test (README command 2); a skipped test fails the job
         run: |
           python -m pytest -p no:cacheprovider | tee pytest.log
@@ -57,7 +60,8 @@ jobs:
           NPY_DISABLE_CPU_FEATURES: "X86_V3 X86_V4 AVX512_ICL AVX512_SPR"
         run: |
           python -c "import numpy; numpy.show_runtime()"
-          python -m pytest -p no:cacheprovider | tee pytest-baseline.log
+          # the tests marked `once` (course tools, browser) ran in the step before
+          python -m pytest -p no:cacheprovider -m "not once" | tee pytest-baseline.log
           status=${PIPESTATUS[0]}
           if grep -q "SKIPPED" pytest-baseline.log; then echo "a test was skipped" >&2; exit 1; fi
           exit "$status"
