@@ -379,6 +379,12 @@ def prescribed_tolerance(
         Named ``"tolerance too tight"`` or ``"tolerance too loose"``.
     """
     name = error.__name__
+    tip = say("use the tolerance the task prescribes, {tol}", tol=fmt_size(tol))
+
+    def off_by(deviation: float) -> dict[str, str]:
+        """The fields of a diagnosis for an input off by ``deviation``."""
+        return {"what": what, "deviation": fmt_size(deviation), "tol": fmt_size(tol), "error": name}
+
     for deviation in (tol / 10, tol / 2):
         try:
             _run(fn, make_args(deviation))
@@ -389,13 +395,10 @@ def prescribed_tolerance(
                 say(
                     "for {what} off by {deviation}, within the prescribed "
                     "tolerance {tol}, your code raised {error}: {message}",
-                    what=what,
-                    deviation=fmt_size(deviation),
-                    tol=fmt_size(tol),
-                    error=name,
+                    **off_by(deviation),
                     message=one_line(exc),
                 ),
-                say("use the tolerance the task prescribes, {tol}", tol=fmt_size(tol)),
+                tip,
                 "tolerance too tight",
             ) from None
         except Exception:  # other errors are the other cases' business
@@ -411,12 +414,9 @@ def prescribed_tolerance(
             say(
                 "for {what} off by {deviation}, beyond the prescribed tolerance "
                 "{tol}, your code did not raise {error}",
-                what=what,
-                deviation=fmt_size(deviation),
-                tol=fmt_size(tol),
-                error=name,
+                **off_by(deviation),
             ),
-            say("use the tolerance the task prescribes, {tol}", tol=fmt_size(tol)),
+            tip,
             "tolerance too loose",
         )
 

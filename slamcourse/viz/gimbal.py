@@ -237,7 +237,8 @@ def gimbal_widget(yaw=30.0, pitch=20.0, roll=10.0):
     Returns
     -------
     GimbalView
-        Display it (make it the last expression of a cell): the widget, with a PNG of its figure
-        (as displayed) for renderers without a kernel. Its ``sliders`` are reachable from code.
+        Display it as the last expression of a cell: the three sliders, the readout and the
+        gimbal's drawing, with a PNG of the drawing for renderers without a kernel. Its
+        ``sliders`` (``yaw``, ``pitch``, ``roll``) can be set from code.
     """
     return GimbalView(yaw, pitch, roll)

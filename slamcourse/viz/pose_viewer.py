@@ -256,7 +256,9 @@ def pose_viewer(yaw=30.0, pitch=20.0, roll=10.0, x=1.2, y=0.8, z=1.0):
     Returns
     -------
     PoseView
-        Display it (make it the last expression of a cell): the widget, with a PNG of its figure
-        (as displayed) for renderers without a kernel. Its ``sliders`` are reachable from code.
+        The last expression of a cell shows the six sliders, the readout (``T`` and its
+        rotation in every representation) and the body frame in 3D; a PNG of that view stands
+        in for it where no kernel runs. Code can move the pose through its ``sliders`` (the
+        angles and ``x``, ``y``, ``z``).
     """
     return PoseView(yaw, pitch, roll, x, y, z)

@@ -2,8 +2,6 @@
 notebooks, graded once (about 8 kernels, two at a time), then what it wrote is checked."""
 
 import argparse
-import csv
-import hashlib
 import io
 import json
 import re
@@ -15,6 +13,7 @@ from pathlib import Path
 import nbformat
 import numpy as np
 import pytest
+from grading_helpers import file_hashes, grade_class, read_csv
 
 from slamcourse.course import cli, grade, grade_sandbox
 from slamcourse.course.grade_notebook import grade_notebook
@@ -139,19 +138,6 @@ def _dir(path: Path) -> Path:
     return path
 
 
-def _hashes(folder: Path) -> dict[str, str]:
-    return {
-        str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest()
-        for p in sorted(folder.rglob("*"))
-        if p.is_file()
-    }
-
-
-def _read_csv(path: Path) -> list[dict]:
-    with open(path, encoding="utf-8", newline="") as f:
-        return list(csv.DictReader(f))
-
-
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
     """Grade the class once, with a secret in the grader's environment and a teacher's home,
@@ -159,7 +145,7 @@ def graded(tmp_path_factory):
     root = tmp_path_factory.mktemp("grade")
     observed = root / "observed.json"
     cls = _build_class(root, observed)
-    before = _hashes(cls)
+    before = file_hashes(cls)
     points = root / "points.csv"
     points.write_text("exercise,points\n01.1,2\n01.4,0.5\n")
     teacher_home = _dir(root / "teacher")
@@ -167,24 +153,10 @@ def graded(tmp_path_factory):
     with pytest.MonkeyPatch.context() as mp:
         mp.setenv(SECRET, "hunter2")
         mp.setenv("HOME", str(teacher_home))
-        status = cli.main(
-            [
-                "grade",
-                str(cls),
-                "--out",
-                str(root / "out"),
-                "--jobs",
-                "2",
-                "--timeout",
-                str(TIMEOUT),
-                "--sandbox",
-                "off",
-                "--feedback",
-                "--points",
-                str(points),
-            ]
+        status = grade_class(
+            cls, root / "out", TIMEOUT, "off", "--feedback", "--points", str(points)
         )
-    rows = _read_csv(root / "out" / "grades.csv")
+    rows = read_csv(root / "out" / "grades.csv")
     by = {(r["submission"], r["notebook"], r["exercise"]): r for r in rows}
     return {
         "status": status,
@@ -273,7 +245,7 @@ def test_timeout_dead_process_unreadable_and_another_course(graded):
     assert died["detail"].endswith("(os._exit, a crash, or out of memory)")
     broken = graded["by"]["heidi", "broken.ipynb", ""]
     assert broken["status"] == "unreadable" and "not a readable notebook" in broken["detail"]
-    summary = _read_csv(graded["root"] / "out" / "summary.csv")
+    summary = read_csv(graded["root"] / "out" / "summary.csv")
     other = next(r for r in summary if r["notebook"] == "other_course.ipynb")
     assert (other["correct"], other["total"]) == ("0", "0")
     assert "no exercises of this course" in other["note"]
@@ -282,7 +254,7 @@ def test_timeout_dead_process_unreadable_and_another_course(graded):
 def test_summary_counts_and_notes_the_second_copy(graded):
     summary = {
         (r["submission"], r["notebook"]): r
-        for r in _read_csv(graded["root"] / "out" / "summary.csv")
+        for r in read_csv(graded["root"] / "out" / "summary.csv")
     }
     alice = summary["alice", "01_points_vectors_frames.ipynb"]
     assert (alice["correct"], alice["total"]) == ("4", "4")
@@ -294,13 +266,13 @@ def test_summary_counts_and_notes_the_second_copy(graded):
 def test_scores_count_the_points_of_correct_exercises(graded):
     summary = {
         (r["submission"], r["notebook"]): r
-        for r in _read_csv(graded["root"] / "out" / "summary.csv")
+        for r in read_csv(graded["root"] / "out" / "summary.csv")
     }
     alice = summary["alice", "01_points_vectors_frames.ipynb"]
     assert (alice["score"], alice["percent"]) == ("4.5", "100.0")  # 2 + 1 + 1 + 0.5
     dave = summary["dave", "01_points_vectors_frames.ipynb"]  # 01.1 and 01.2 correct
     assert (dave["score"], dave["percent"]) == ("3", f"{300 / 4.5:.1f}")
-    scores = {r["submission"]: r for r in _read_csv(graded["root"] / "out" / "scores.csv")}
+    scores = {r["submission"]: r for r in read_csv(graded["root"] / "out" / "scores.csv")}
     assert (scores["alice"]["score"], scores["alice"]["points"]) == ("4.5", "4.5")
     assert (scores["bob"]["percent"], scores["bob"]["hints"]) == ("0.0", "2")
 
@@ -344,7 +316,7 @@ def test_report_is_self_contained_and_escapes_student_text(graded):
 
 
 def test_submitted_files_are_never_modified(graded):
-    assert _hashes(graded["cls"]) == graded["before"]
+    assert file_hashes(graded["cls"]) == graded["before"]
 
 
 def test_notebook_process_sees_no_secret_and_not_the_teachers_home(graded):
@@ -518,7 +490,7 @@ def test_a_notebook_process_that_cannot_start_is_an_error_and_exit_1(tmp_path, m
     shutil.copy(STUDENT_01, _dir(tmp_path / "class" / "ann") / STUDENT_01.name)
     out = tmp_path / "out"
     assert cli.main(["grade", str(tmp_path / "class"), "--out", str(out), "--jobs", "1"]) == 1
-    rows = _read_csv(out / "grades.csv")
+    rows = read_csv(out / "grades.csv")
     assert {r["status"] for r in rows} == {"error"} and len(rows) == 4
     assert all("the grader could not run the notebook" in r["detail"] for r in rows)
 

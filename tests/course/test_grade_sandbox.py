@@ -9,7 +9,6 @@ of the test's own. Each is contained: its exercises get ``error`` or ``timeout``
 reason, and nothing outside the notebook's copy changes.
 """
 
-import hashlib
 import io
 import socket
 import sys
@@ -18,8 +17,9 @@ import threading
 from pathlib import Path
 
 import pytest
+from grading_helpers import file_hashes, grade_class, read_csv
 
-from slamcourse.course import cli, grade
+from slamcourse.course import grade
 from slamcourse.course.grade_sandbox import Limits, choose
 from slamcourse.course.grade_types import Job, Settings
 
@@ -73,14 +73,6 @@ def _attacks(secret: Path, teacher: Path, port: int, submission: Path) -> dict[s
     }
 
 
-def _hashes(folder: Path) -> dict[str, str]:
-    return {
-        str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest()
-        for p in sorted(folder.rglob("*"))
-        if p.is_file()
-    }
-
-
 class _Server:
     """A TCP server on 127.0.0.1 that counts the connections it accepts."""
 
@@ -108,13 +100,6 @@ class _Server:
         self.socket.close()
 
 
-def _rows(path: Path) -> list[dict]:
-    import csv
-
-    with open(path, encoding="utf-8", newline="") as f:
-        return list(csv.DictReader(f))
-
-
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
     """The class graded in the sandbox, and its ordinary students graded without it."""
@@ -134,26 +119,11 @@ def graded(tmp_path_factory):
         for name, text in notebooks.items():
             (cls / name).mkdir(parents=True)
             (cls / name / NOTEBOOK).write_text(text, encoding="utf-8")
-        before, teacher_before = _hashes(cls), _hashes(teacher)
+        before, teacher_before = file_hashes(cls), file_hashes(teacher)
         with pytest.MonkeyPatch.context() as mp:
             mp.setenv("HOME", str(teacher))
             mp.setenv("MPLCONFIGDIR", str(root / "matplotlib"))  # the grader's own cache
-            status = cli.main(
-                [
-                    "grade",
-                    str(cls),
-                    "--out",
-                    str(root / "out"),
-                    "--jobs",
-                    "2",
-                    "--timeout",
-                    str(TIMEOUT),
-                    "--sandbox",
-                    "on",
-                    "--memory",
-                    "2",
-                ]
-            )
+            status = grade_class(cls, root / "out", TIMEOUT, "on", "--memory", "2")
     finally:
         server.close()
     sleeper = root / "sleeper" / "sleeper" / NOTEBOOK
@@ -165,7 +135,7 @@ def graded(tmp_path_factory):
     )
     jobs = [Job(str(cls / name / NOTEBOOK), name, NOTEBOOK, TIMEOUT) for name in ordinary]
     unsandboxed = grade.grade_all(jobs, 2, io.StringIO(), Settings(None))
-    rows = _rows(root / "out" / "grades.csv")
+    rows = read_csv(root / "out" / "grades.csv")
     rows += [
         {"submission": g.submission, "exercise": g.exercise, "status": g.status, "detail": g.detail}
         for g in slept.grades
@@ -240,8 +210,8 @@ def test_the_private_tmp_and_home_are_writable(graded):
 
 
 def test_submissions_and_the_teachers_files_are_unchanged(graded):
-    assert _hashes(graded["cls"]) == graded["before"]
-    assert _hashes(graded["teacher"]) == graded["teacher_before"]
+    assert file_hashes(graded["cls"]) == graded["before"]
+    assert file_hashes(graded["teacher"]) == graded["teacher_before"]
 
 
 def test_ordinary_students_get_the_same_grades_with_and_without_the_sandbox(graded):
