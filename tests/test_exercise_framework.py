@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import slamcourse.exercises as exercises
+from slamcourse.exercises import _diagnosis as dg
 from slamcourse.exercises import _framework as fw
 from slamcourse.exercises import _shortcuts as fw_shortcuts
 from slamcourse.exercises import check
@@ -12,8 +13,8 @@ from slamcourse.exercises import check
 def _check_double(answer):
     f = fw.student_function(answer, "double")
     v = np.array([1.0, -2.0, 3.0])
-    got = fw.as_result_array(fw.call(f, v), (3,), "double(v)")
-    fw.diagnose(got, 2 * v, [fw.Mistake(-2 * v, "the sign is flipped", "no minus")], "for v")
+    got = dg.as_result_array(fw.call(f, v), (3,), "double(v)")
+    dg.diagnose(got, 2 * v, [dg.Mistake(-2 * v, "the sign is flipped", "no minus")], "for v")
 
 
 @pytest.fixture(autouse=True, scope="module")
@@ -71,11 +72,11 @@ def test_catalogued_mistake_has_its_own_diagnosis():
 
 
 def test_a_named_mistake_is_reported_by_its_name():
-    mistake = fw.Mistake(0, "you returned zero for every input", "scale v", name="zero")
-    unnamed = fw.Mistake(0, "you returned\nzero", "scale v")
+    mistake = dg.Mistake(0, "you returned zero for every input", "scale v", name="zero")
+    unnamed = dg.Mistake(0, "you returned\nzero", "scale v")
     assert (mistake.label, unnamed.label) == ("zero", "you returned zero")
     with pytest.raises(fw.NotYetRight) as wrong:
-        fw.diagnose(0.0, 1.0, [mistake], "for v")
+        dg.diagnose(0.0, 1.0, [mistake], "for v")
     assert wrong.value.mistake == "zero"
 
 
@@ -223,8 +224,8 @@ def register_inverse(exercise_id, forbidden):
 
     def check_inverse(answer):
         f = fw.student_function(answer, "inverse")
-        fw.diagnose(
-            fw.as_result_array(fw.call(f, A), (2, 2), "inverse(A)"), np.linalg.inv(A), [], "for A"
+        dg.diagnose(
+            dg.as_result_array(fw.call(f, A), (2, 2), "inverse(A)"), np.linalg.inv(A), [], "for A"
         )  # the check itself may use numpy's
 
     fw.exercise(
@@ -318,15 +319,15 @@ def test_introspecting_a_blocked_function_is_no_use(shortcut_example):
 
 
 def test_a_mistake_with_its_own_tolerance_is_recognised_beyond_the_checks_tolerance():
-    loose = fw.Mistake(
+    loose = dg.Mistake(
         1.0 + 1e-8, "an unstable formula", "use the stable one", "unstable", tol=1e-6
     )
     with pytest.raises(fw.NotYetRight) as wrong:
-        fw.diagnose(1.0 + 3e-8, 0.0, [loose], "for v", tol=1e-12)
+        dg.diagnose(1.0 + 3e-8, 0.0, [loose], "for v", tol=1e-12)
     assert wrong.value.mistake == "unstable"
-    strict = fw.Mistake(1.0 + 1e-8, "an unstable formula", "use the stable one", "unstable")
+    strict = dg.Mistake(1.0 + 1e-8, "an unstable formula", "use the stable one", "unstable")
     with pytest.raises(fw.NotYetRight) as wrong:
-        fw.diagnose(1.0 + 3e-8, 0.0, [strict], "for v", tol=1e-12)
+        dg.diagnose(1.0 + 3e-8, 0.0, [strict], "for v", tol=1e-12)
     assert wrong.value.mistake is None  # not recognised within the check's own 1e-12
 
 
@@ -408,7 +409,7 @@ def test_exam_mode_call_overrides_the_variable(monkeypatch):
 
 def mismatch_of(got, expected, tol=1e-9, **options):
     with pytest.raises(fw.NotYetRight) as wrong:
-        fw.diagnose(got, expected, [], "for the case", tol=tol, **options)
+        dg.diagnose(got, expected, [], "for the case", tol=tol, **options)
     return wrong.value.diagnosis
 
 
@@ -445,7 +446,7 @@ def test_a_value_answer_is_told_no_number():
 
 def test_compute_and_predict_exercises_conceal_by_default():
     def check_value(answer):
-        fw.diagnose(float(answer), 120.0, [], "angle")
+        dg.diagnose(float(answer), 120.0, [], "angle")
 
     fw.exercise("99.4", kind="compute", todo="t", verified="v", hints=("a", "b"))(check_value)
     try:
@@ -459,19 +460,19 @@ def test_compute_and_predict_exercises_conceal_by_default():
 def test_up_to_sign_accepts_minus_the_answer_and_mistakes_of_either_sign():
     q = np.array([0.5, 0.5, -0.5, 0.5])
     conjugate = q * [1, -1, -1, -1]
-    fw.diagnose(-q, q, [], "for q", up_to_sign=True)
+    dg.diagnose(-q, q, [], "for q", up_to_sign=True)
     with pytest.raises(fw.NotYetRight) as wrong:
-        fw.diagnose(
+        dg.diagnose(
             -conjugate,
             q,
-            [fw.Mistake(conjugate, "the conjugate", "tip", "conj")],
+            [dg.Mistake(conjugate, "the conjugate", "tip", "conj")],
             "for q",
             up_to_sign=True,
         )
     assert wrong.value.mistake == "conj"
     assert "by 1e-6" in mismatch_of(-q + [1e-6, 0, 0, 0], q, up_to_sign=True)
     with pytest.raises(fw.NotYetRight):
-        fw.diagnose(-q, q, [], "for q")
+        dg.diagnose(-q, q, [], "for q")
 
 
 def test_fmt_size_is_one_significant_digit():

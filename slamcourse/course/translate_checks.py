@@ -39,7 +39,7 @@ EXERCISES = LOCALE.parent
 #: The keywords of ``@exercise(...)`` whose literal texts are translated.
 TEXT_KEYWORDS = ("todo", "verified", "reveal", "hints")
 #: The modules whose messages belong to no notebook: the framework, always refreshed.
-SHARED = ("__init__", "_framework", "_hints", "_shortcuts", "_symbolic")
+SHARED = ("__init__", "_diagnosis", "_framework", "_hints", "_shortcuts", "_symbolic")
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,7 @@ The line of a wrong answer says what is wrong, never the answer::
     Exercise 03.1: not yet right - <what is wrong>. Tip: <the mistake's tip>.
     Ask for a hint: hint("03.1")
 
-(on one line; the tip only for a catalogued :class:`Mistake`). In exam mode
+(on one line; the tip only for a catalogued :class:`~._diagnosis.Mistake`). In exam mode
 (``_hints.exam_mode``) it is ``Exercise 03.1: not yet right - <what is wrong>.`` alone: no tip,
 no hint, no explanation.
 The exercise's graded ``hints`` are shown one by one by ``hint("03.1")`` (``_hints.py``).
@@ -19,15 +19,17 @@ Tools for writing checks:
 
 - :func:`call` calls the student's function on a *copy* of the test input and turns a placeholder
   result (``...`` or ``None``) into :class:`NotAttempted` and an exception into a diagnosis;
-- :func:`as_result_array` turns what came back into a float array of the expected shape;
-- :class:`Mistake` and :func:`diagnose` compare a wrong answer with the typical mistakes, so the
+  :func:`require_attempt` does the same for an answer that is a value;
+- ``_diagnosis.py``: :func:`~._diagnosis.as_result_array` turns what came back into a float
+  array of the expected shape; :class:`~._diagnosis.Mistake` and
+  :func:`~._diagnosis.diagnose` compare a wrong answer with the typical mistakes, so the
   feedback says *which* mistake was made ("you returned R^T instead of R").
 
 The no-leak rule: nothing a wrong answer is told gives the answer away. A diagnosis names the
-mistake and the case; :func:`diagnose`'s generic mismatch says which entry is off and by how much
-but never prints the expected value, and for a compute or predict exercise (whose answer *is* a
-value) only the relative size of the error in decades ("off by more than 10 %") and a wrong
-sign. Tips and hints name ideas and formulas, never the solution's code.
+mistake and the case; :func:`~._diagnosis.diagnose`'s generic mismatch says which entry is off
+and by how much but never prints the expected value, and for a compute or predict exercise
+(whose answer *is* a value) only the relative size of the error in decades ("off by more than
+10 %") and a wrong sign. Tips and hints name ideas and formulas, never the solution's code.
 
 Tools for the instructions of a task: :func:`require_no_loop` (no Python loop in the student's
 function, read from its source), :func:`expect_refusal` (the error the task asks for, and what its
@@ -50,7 +52,6 @@ from __future__ import annotations
 import contextvars
 import copy
 import html
-import math
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -58,7 +59,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._hints import exam_mode
-from ._language import ENGLISH, Text, english_of, language, say, translate, untranslated
+from ._language import ENGLISH, Text, language, say, translate, untranslated
 from ._shortcuts import ShortcutUsed, SourceUnavailable, loops_in, shortcuts_blocked
 
 KINDS = ("implement", "compute", "derive", "predict")
@@ -71,8 +72,9 @@ HINTS_PER_EXERCISE = (2, 4)
 class NotYetRight(Exception):  # it is an outcome, not an error
     """The answer is wrong: ``diagnosis`` says what is wrong, ``hint`` (a tip) how to get on.
 
-    ``mistake`` names the catalogued :class:`Mistake` that was recognised, if any. The tip names
-    the idea that was missed, never the solution's code; exam mode does not show it.
+    ``mistake`` names the catalogued :class:`~._diagnosis.Mistake` that was recognised, if any.
+    The tip names the idea that was missed, never the solution's code; exam mode does not show
+    it.
     """
 
     def __init__(self, diagnosis: str, hint: str | None = None, mistake: str | None = None):
@@ -109,8 +111,13 @@ class Exercise:
 
 REGISTRY: dict[str, Exercise] = {}
 
-#: The exercise whose check is running (read by :func:`call` and :func:`diagnose`).
+#: The exercise whose check is running (read by :func:`call` and :func:`~._diagnosis.diagnose`).
 _RUNNING: contextvars.ContextVar[Exercise | None] = contextvars.ContextVar("running", default=None)
+
+
+def running() -> Exercise | None:
+    """The exercise whose check is running (``None`` outside :func:`run_check`)."""
+    return _RUNNING.get()
 
 
 def exercise(
@@ -207,6 +214,18 @@ def fmt_size(size: float) -> str:
 def is_placeholder(value) -> bool:
     """True for what the student notebook leaves to fill in: ``...`` or ``None``."""
     return value is Ellipsis or value is None
+
+
+def require_attempt(answer, *, parts: bool = False) -> None:
+    """Raise :class:`NotAttempted` while ``answer`` is still the placeholder.
+
+    With ``parts``, a tuple or list that still holds a placeholder (``(R, ...)``) is not
+    attempted either.
+    """
+    if is_placeholder(answer) or (
+        parts and isinstance(answer, tuple | list) and any(is_placeholder(a) for a in answer)
+    ):
+        raise NotAttempted
 
 
 def student_function(answer, name: str):
@@ -462,185 +481,6 @@ def require_no_loop(fn, name: str) -> None:
             ),
             "loop",
         )
-
-
-def as_result_array(value, shape: tuple[int, ...], what: str) -> np.ndarray:
-    """The student's result as a float array of ``shape``, or :class:`NotYetRight` saying why."""
-    try:
-        arr = np.array(value, dtype=float)
-    except (TypeError, ValueError):
-        raise NotYetRight(
-            say("{what} should be numbers, got {got}", what=what, got=type(value).__name__),
-            say("return a numpy array"),
-        ) from None
-    if arr.shape != shape:
-        raise NotYetRight(
-            say(
-                "{what} should have shape {shape}, got {got}", what=what, shape=shape, got=arr.shape
-            ),
-            say("check the shape of what you return"),
-        )
-    if not np.all(np.isfinite(arr)):
-        raise NotYetRight(
-            say("{what} contains NaN or inf: {value}", what=what, value=fmt(arr)),
-            say("look for a division by zero (e.g. by sin θ at θ = 0)"),
-        )
-    return arr
-
-
-@dataclass(frozen=True)
-class Mistake:
-    """A typical wrong answer: what it would give, what to tell, a tip, and its name.
-
-    ``diagnosis`` names the mistake and the case; ``hint`` is its tip, the idea that was missed
-    (never the solution's code), not shown in exam mode. ``name`` is the short label a teacher's
-    class report groups answers by; without one, the diagnosis is the name. ``tol``, if given, is
-    the absolute tolerance within which an answer is recognised as this mistake, for a mistake
-    that differs from the right answer by less than the check's own tolerance would allow for
-    (an unstable formula, off by 1e-8 where the right one is good to 1e-12); without one,
-    :func:`diagnose`'s tolerance.
-    """
-
-    value: object
-    diagnosis: str
-    hint: str
-    name: str | None = None
-    tol: float | None = None
-
-    @property
-    def label(self) -> str:
-        """The name of the mistake: ``name``, or the diagnosis when it has none."""
-        return self.name or one_line(english_of(self.diagnosis))
-
-
-def close(a, b, tol: float = 1e-9) -> bool:
-    """True if ``a`` and ``b`` have one shape and agree within ``tol`` (absolute)."""
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    return a.shape == b.shape and bool(np.all(np.abs(a - b) <= tol))
-
-
-def _entry(index: tuple[int, ...]) -> str:
-    if not index:
-        return say("your value")
-    return say("entry [{index}]", index=", ".join(str(i) for i in index))
-
-
-def _relative_decade(relative: float) -> str:
-    """The size of a relative error (at least 1e-3) in words, with no number of the answer."""
-    if relative >= 0.1:
-        return say("by more than 10 %")
-    if relative >= 0.01:
-        return say("by 1 % to 10 %")
-    return say("by 0.1 % to 1 %")
-
-
-def mismatch(got, expected, tol: float, conceal: bool) -> str:
-    """Where and by how much ``got`` is off ``expected``, never the expected value.
-
-    The entry that is off most is named. An error of less than 0.1 % of the result's largest
-    entry is given to one significant digit against ``tol`` ("off by 3e-9, allowed 1e-12"), a
-    larger one only as a decade ("off by more than 10 %"), so that a throwaway answer (zeros)
-    does not learn the expected entries from the error. With ``conceal`` (an answer that is a
-    value), no number is given at all: the decade, and whether the entry's sign is wrong (not
-    even how many entries are off).
-    """
-    got, expected = np.asarray(got, dtype=float), np.asarray(expected, dtype=float)
-    if got.shape != expected.shape:
-        return say(
-            "your result has shape {got}, expected shape {shape}",
-            got=got.shape,
-            shape=expected.shape,
-        )
-    error = np.abs(got - expected)
-    index = np.unravel_index(int(np.argmax(error)), error.shape) if error.ndim else ()
-    worst = float(error[index])
-    scale = float(np.max(np.abs(expected))) if expected.size else 0.0
-    relative = worst / scale if scale > 0 else math.inf
-    off = int(np.sum(error > tol))
-    count = (
-        say(" ({off} of {size} entries are off)", off=off, size=error.size)
-        if error.size > 1 and not conceal
-        else ""
-    )
-    sign = ""
-    if got[index] * expected[index] < 0 and min(abs(got[index]), abs(expected[index])) > tol:
-        sign = say(" and has the wrong sign")
-    allowed = fmt_size(tol)
-    if not conceal and (relative < 1e-3 or scale == 0.0):  # small, or all right entries 0
-        size = say("by {error}, more than the {tol} allowed", error=fmt_size(worst), tol=allowed)
-    elif scale == 0.0:
-        size = say("by more than the {tol} allowed", tol=allowed)
-    elif relative < 1e-3:
-        size = say(
-            "by less than 0.1 % but more than the {tol} allowed (hand over the value as "
-            "computed, not rounded)",
-            tol=allowed,
-        )
-    else:
-        size = _relative_decade(relative)
-    return say(
-        "{entry} is off {size}{sign}{count}",
-        entry=_entry(tuple(int(i) for i in index)),
-        size=size,
-        sign=sign,
-        count=count,
-    )
-
-
-def diagnose(
-    got,
-    expected,
-    mistakes: Sequence[Mistake],
-    where: str,
-    tol: float = 1e-9,
-    *,
-    up_to_sign: bool = False,
-    conceal: bool | None = None,
-):
-    """Return if ``got`` matches ``expected``; else raise the diagnosis of the matching mistake.
-
-    Parameters
-    ----------
-    got, expected : array_like
-        The student's result and the right one.
-    mistakes : sequence of Mistake
-        The typical mistakes for this input, checked in order.
-    where : str
-        The case, for the generic diagnosis ("for v = [0, 0, 1]").
-    tol : float
-        Absolute tolerance of every comparison (of a mistake's, unless it has its own).
-    up_to_sign : bool
-        Accept ``-expected`` too, and recognise a mistake up to sign (quaternions: ``q`` and
-        ``-q`` are one rotation).
-    conceal : bool, optional
-        Give no number in the generic diagnosis (see :func:`mismatch`). By default true for a
-        compute or predict exercise, whose answer is a value.
-
-    Raises
-    ------
-    NotYetRight
-        With the matching mistake's diagnosis, tip and name; else with the generic mismatch,
-        which says where and by how much ``got`` is off, never the expected value.
-    """
-    expected = np.asarray(expected, dtype=float)
-    signs = (1.0, -1.0) if up_to_sign else (1.0,)
-    if any(close(got, s * expected, tol) for s in signs):
-        return
-    for mistake in mistakes:
-        m_tol = tol if mistake.tol is None else mistake.tol
-        value = np.asarray(mistake.value, dtype=float)
-        if any(close(got, s * value, m_tol) for s in signs):
-            raise NotYetRight(mistake.diagnosis, mistake.hint, mistake.label)
-    if up_to_sign and np.vdot(np.asarray(got, dtype=float).ravel(), expected.ravel()) < 0:
-        expected = -expected
-    if conceal is None:
-        running = _RUNNING.get()
-        conceal = running is not None and running.kind in VALUE_KINDS
-    raise NotYetRight(
-        say(
-            "wrong {where}: {mismatch}", where=where, mismatch=mismatch(got, expected, tol, conceal)
-        )
-    )
 
 
 #: What a check can say of an answer.

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ._framework import NotAttempted, NotYetRight, is_placeholder
+from ._framework import NotYetRight, require_attempt
 from ._language import say
 
 #: The name under which a result typed in (or simplified away) is reported.
@@ -34,8 +34,7 @@ def sympy_answer(value, symbols, what: str):
     """
     import sympy as sp
 
-    if is_placeholder(value):
-        raise NotAttempted
+    require_attempt(value)
     try:
         expr = (
             sp.Matrix(value)

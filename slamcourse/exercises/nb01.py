@@ -15,12 +15,10 @@ import math
 import numpy as np
 
 from ..skew import hat
+from ._diagnosis import Mistake, as_result_array, diagnose
 from ._framework import (
-    Mistake,
     NotYetRight,
-    as_result_array,
     call,
-    diagnose,
     exercise,
     expect_refusal,
     fmt,

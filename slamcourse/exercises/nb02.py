@@ -20,18 +20,8 @@ import numpy as np
 from ..rotation import rotx, roty, rotz
 from ..rotvec import rotvec_to_matrix
 from ..transform import make_transform, transform_inverse, transform_points
-from ._framework import (
-    Mistake,
-    NotAttempted,
-    NotYetRight,
-    as_result_array,
-    call,
-    diagnose,
-    exercise,
-    fmt,
-    is_placeholder,
-    student_function,
-)
+from ._diagnosis import Mistake, as_result_array, diagnose
+from ._framework import NotYetRight, call, exercise, fmt, require_attempt, student_function
 from ._language import say
 from ._shortcuts import INVERSES
 from ._symbolic import derived_from, sympy_answer, vanishes
@@ -260,8 +250,7 @@ CANDIDATES_EXPLAINED = (
     reveal=CANDIDATES_EXPLAINED,
 )
 def check_which_are_rotations(answer):
-    if is_placeholder(answer):
-        raise NotAttempted
+    require_attempt(answer)
     if isinstance(answer, np.ndarray):
         answer = answer.tolist()
     if not isinstance(answer, list | tuple) or len(answer) != len(CANDIDATES):
@@ -276,8 +265,7 @@ def check_which_are_rotations(answer):
         )
     wrong = []
     for guess, (name, _, truth, _) in zip(answer, CANDIDATES, strict=True):
-        if is_placeholder(guess):
-            raise NotAttempted
+        require_attempt(guess)
         if not isinstance(guess, bool | np.bool_):
             raise NotYetRight(
                 say(
@@ -468,14 +456,12 @@ def _check_mount(value) -> None:
     ),
 )
 def check_camera_points_in_world(answer):
-    if is_placeholder(answer):
-        raise NotAttempted
+    require_attempt(answer)
     if not isinstance(answer, tuple | list) or len(answer) != 2:
         raise NotYetRight(
             say("hand over two things: (T_RC, points_W)"), say('check("02.4", (T_RC, points_W))')
         )
-    if any(is_placeholder(part) for part in answer):
-        raise NotAttempted
+    require_attempt(answer, parts=True)
     _check_mount(answer[0])
     got = as_result_array(answer[1], (3, 3), "points_W")
     T_WC = T_WR @ T_RC

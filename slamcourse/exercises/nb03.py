@@ -23,19 +23,15 @@ import sympy as sp
 
 import slamcourse as sc
 
+from ._diagnosis import Mistake, as_result_array, close, diagnose
 from ._framework import (
-    Mistake,
-    NotAttempted,
     NotYetRight,
-    as_result_array,
     call,
-    close,
-    diagnose,
     exercise,
     fmt,
     fmt_size,
-    is_placeholder,
     one_line,
+    require_attempt,
     student_function,
 )
 from ._language import say
@@ -481,10 +477,7 @@ def _predict_diagnoses():
     "no exception. slamcourse's atan2 form returns [1e-8, 0, 0] to full precision.",
 )
 def _check_prediction(answer):
-    if is_placeholder(answer) or (
-        isinstance(answer, tuple | list) and any(is_placeholder(a) for a in answer)
-    ):
-        raise NotAttempted
+    require_attempt(answer, parts=True)
     if not (
         isinstance(answer, tuple | list)
         and len(answer) == 2

@@ -21,26 +21,9 @@ import sympy as sp
 
 import slamcourse as sc
 
-from ._framework import (
-    NotAttempted,
-    NotYetRight,
-    as_result_array,
-    call,
-    close,
-    exercise,
-    fmt,
-    is_placeholder,
-    student_function,
-)
+from ._diagnosis import as_result_array, close
+from ._framework import NotYetRight, call, exercise, fmt, require_attempt, student_function
 from ._language import say
-
-
-def _not_attempted_if_placeholder(answer) -> None:
-    """A placeholder, or a tuple still holding one, is not attempted yet."""
-    if is_placeholder(answer) or (
-        isinstance(answer, tuple | list) and any(is_placeholder(a) for a in answer)
-    ):
-        raise NotAttempted
 
 
 def _wrapped(angles):
@@ -405,7 +388,7 @@ def _check_twin(answer, given, sign):
     ),
 )
 def _check_twins(answer):
-    _not_attempted_if_placeholder(answer)
+    require_attempt(answer, parts=True)
     if not (isinstance(answer, tuple | list) and len(answer) == 2):
         raise NotYetRight(
             say("expected the pair (triple_up, triple_down), got {got}", got=fmt(answer)),
@@ -465,7 +448,7 @@ def _roll_diagnosis(letter: str):
     "angle.",
 )
 def _check_roll_prediction(answer):
-    _not_attempted_if_placeholder(answer)
+    require_attempt(answer, parts=True)
     if not isinstance(answer, str):
         raise NotYetRight(
             say("expected one letter, got {got}", got=fmt(answer)), say('prediction = "x"')
@@ -583,7 +566,7 @@ def _check_sequence_matrix(value) -> None:
     ),
 )
 def _check_locked_combinations(answer):
-    _not_attempted_if_placeholder(answer)
+    require_attempt(answer, parts=True)
     if not (isinstance(answer, tuple | list) and len(answer) == 3):
         raise NotYetRight(
             say("expected the triple (R_xyz, up, down), got {got}", got=fmt(answer)),

@@ -13,18 +13,8 @@ import numpy as np
 
 import slamcourse as sc
 
-from ._framework import (
-    Mistake,
-    NotAttempted,
-    NotYetRight,
-    as_result_array,
-    call,
-    diagnose,
-    exercise,
-    fmt,
-    is_placeholder,
-    student_function,
-)
+from ._diagnosis import Mistake, as_result_array, diagnose
+from ._framework import NotYetRight, call, exercise, fmt, require_attempt, student_function
 from ._language import say
 
 # --- wrong products, as a student would write them ------------------------------------------
@@ -768,8 +758,7 @@ def _letters(answer) -> set[str]:
     "-0.5] by one place gives its negative, and -q is the same rotation as q.",
 )
 def _check_storage_order(answer):
-    if is_placeholder(answer):
-        raise NotAttempted
+    require_attempt(answer)
     chosen, right = _letters(answer), harmless_choices()
     if unknown := chosen - set(STORAGE_CHOICES):
         raise NotYetRight(

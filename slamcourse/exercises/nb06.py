@@ -28,16 +28,13 @@ import numpy as np
 
 import slamcourse as sc
 
+from ._diagnosis import Mistake, as_result_array, diagnose
 from ._framework import (
-    Mistake,
-    NotAttempted,
     NotYetRight,
-    as_result_array,
     call,
-    diagnose,
     exercise,
     fmt,
-    is_placeholder,
+    require_attempt,
     require_no_loop,
     student_function,
 )
@@ -99,10 +96,7 @@ def view_why(number: int):
     "[0, 1])] = 9).",
 )
 def _check_views(answer):
-    if is_placeholder(answer) or (
-        isinstance(answer, tuple | list) and any(is_placeholder(a) for a in answer)
-    ):
-        raise NotAttempted
+    require_attempt(answer, parts=True)
     if not (
         isinstance(answer, tuple | list)
         and len(answer) == len(VIEW_STATEMENTS)

@@ -11,14 +11,14 @@ import numpy as np
 
 import slamcourse as sc
 
-from ._framework import Mistake, NotAttempted, as_result_array, diagnose, exercise
+from ._diagnosis import Mistake, as_result_array, diagnose
+from ._framework import exercise, require_attempt
 from ._language import say
 
 
 def _value(answer, shape, what):
     """The student's answer as a float array of ``shape``; the placeholder is not attempted."""
-    if answer is Ellipsis or answer is None:
-        raise NotAttempted
+    require_attempt(answer)
     return as_result_array(answer, shape, what)
 
 

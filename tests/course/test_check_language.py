@@ -158,7 +158,16 @@ def test_every_registered_text_is_in_its_modules_catalogue():
 
 
 def test_the_chinese_catalogues_of_the_translated_checks_are_complete():
-    for name in ("_framework", "_hints", "_shortcuts", "_symbolic", "nb01", "nb02", "nb03"):
+    for name in (
+        "_diagnosis",
+        "_framework",
+        "_hints",
+        "_shortcuts",
+        "_symbolic",
+        "nb01",
+        "nb02",
+        "nb03",
+    ):
         module = next(p for p in check_modules() if p.stem == name)
         assert check_catalogue_path("zh", module).exists(), name
     assert problems("zh") == []
