@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import ast
 import difflib
+import inspect
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -98,8 +99,9 @@ def registered_messages(module: Path) -> list[CheckMessage]:
     name = f"slamcourse.exercises.{module.stem}"
     found = []
     for ex in load_all().values():
-        if ex.check.__module__ == name:
-            line = ex.check.__code__.co_firstlineno
+        check = inspect.unwrap(ex.check)  # the module's own function, not exercise()'s wrapper
+        if check.__module__ == name:
+            line = check.__code__.co_firstlineno
             found += [
                 CheckMessage(text, "text", line)
                 for text in (ex.todo, ex.verified, *ex.hints, ex.reveal)

@@ -1,9 +1,10 @@
 """How an exercise check works: a registry of checks and the tools they are written with.
 
-A check is a function ``check_fn(answer)`` registered with :func:`exercise`. It returns normally
-when the answer is right, and raises :class:`NotYetRight` (a diagnosis, and perhaps a tip) or
-:class:`NotAttempted` when it is not. :func:`run_check` turns that into the one line the student
-reads, and makes sure that nothing the student wrote can make the check itself raise.
+A check is a function ``check_fn(answer)`` registered with :func:`exercise` (with ``function=``,
+``check_fn(the student's function)``). It returns normally when the answer is right, and raises
+:class:`NotYetRight` (a diagnosis, and perhaps a tip) or :class:`NotAttempted` when it is not.
+:func:`run_check` turns that into the one line the student reads, and makes sure that nothing
+the student wrote can make the check itself raise.
 
 The line of a wrong answer says what is wrong, never the answer::
 
@@ -51,6 +52,7 @@ from __future__ import annotations
 
 import contextvars
 import copy
+import functools
 import html
 import re
 from collections.abc import Callable, Sequence
@@ -129,6 +131,7 @@ def exercise(
     hints: Sequence[str],
     reveal: str | None = None,
     forbidden: Sequence[str] = (),
+    function: str | None = None,
 ):
     """Register the decorated function as the check of exercise ``exercise_id``.
 
@@ -154,6 +157,11 @@ def exercise(
         ``("slamcourse.rotvec_to_matrix", "scipy.spatial.transform.Rotation")`` or
         ``_shortcuts.INVERSES``. While :func:`call` runs the student's function, each raises
         under every name it has; the feedback then says to write the formula.
+    function : str, optional
+        The name of the function the task asks the student to write (``"quat_product"``). The
+        check is then called with that function, once :func:`student_function` has made sure
+        that the answer is one (the placeholder is not attempted, anything else not a function
+        is not yet right).
     """
     if kind not in KINDS:
         raise ValueError(f"kind: expected one of {KINDS}, got {kind!r}")
@@ -168,12 +176,23 @@ def exercise(
         )
 
     def register(check_fn):
+        checks = check_fn if function is None else _given_function(check_fn, function)
         REGISTRY[exercise_id] = Exercise(
-            exercise_id, kind, todo, verified, hints, check_fn, reveal, tuple(forbidden)
+            exercise_id, kind, todo, verified, hints, checks, reveal, tuple(forbidden)
         )
         return check_fn
 
     return register
+
+
+def _given_function(check_fn: Callable, name: str) -> Callable[[object], None]:
+    """``check_fn`` as a check of the answer: called with the student's function ``name``."""
+
+    @functools.wraps(check_fn)
+    def check(answer) -> None:
+        check_fn(student_function(answer, name))
+
+    return check
 
 
 def one_line(text: str) -> str:

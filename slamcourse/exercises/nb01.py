@@ -25,7 +25,6 @@ from ._framework import (
     fmt_size,
     number_near,
     prescribed_tolerance,
-    student_function,
 )
 from ._language import Text, english_of, say
 from ._symbolic import sympy_answer
@@ -53,6 +52,7 @@ POSES_2D = [
 @exercise(
     "01.1",
     kind="implement",
+    function="body_to_world_2d",
     todo="write body_to_world_2d(x, y, theta, p_body), returning the world coordinates of "
     "the robot-frame point p_body",
     verified="p_W = R(theta) p_B + t for 6 poses, incl. theta = 0, pi/2, pi, negative theta "
@@ -66,8 +66,7 @@ POSES_2D = [
         "cos theta]] and t = (x, y).",
     ),
 )
-def check_body_to_world_2d(answer):
-    f = student_function(answer, "body_to_world_2d")
+def check_body_to_world_2d(f):
     for x, y, theta, p in POSES_2D:
         p, t, R = np.array(p), np.array([x, y]), _rot2(theta)
         where = say(
@@ -171,6 +170,7 @@ def _determinant_entries(result, where: str):
 @exercise(
     "01.2",
     kind="derive",
+    function="cross_from_determinant",
     todo="write cross_from_determinant(a, b): expand the determinant with rows (i, j, k), "
     "a, b and return its coefficients of i, j, k as a 3x1 sp.Matrix",
     verified="sympy: your components equal a x b = [a2 b3 - a3 b2, a3 b1 - a1 b3, "
@@ -187,12 +187,11 @@ def _determinant_entries(result, where: str):
     ),
     forbidden=("sympy.Matrix.cross", "numpy.cross", "slamcourse.hat", "slamcourse.symbolic.hat"),
 )
-def check_cross_from_determinant(answer):
+def check_cross_from_determinant(f):
     import sympy as sp
 
     from ..symbolic import vector
 
-    f = student_function(answer, "cross_from_determinant")
     for name_a, name_b in CROSS_VECTORS:
         a, b = vector(name_a), vector(name_b)
         where = say("for the vectors {a}, {b}", a=name_a, b=name_b)
@@ -290,6 +289,7 @@ def _vee_mistakes(M, where: str):
 @exercise(
     "01.3",
     kind="implement",
+    function="vee",
     todo="write vee(M), returning the vector a with hat(a) = M, refusing a matrix that is "
     "not skew-symmetric",
     verified="vee(hat(a)) == a for 4 vectors incl. 0 and an axis; a matrix with "
@@ -305,8 +305,7 @@ def _vee_mistakes(M, where: str):
     ),
     forbidden=("slamcourse.vee", "slamcourse.symbolic.vee"),
 )
-def check_vee(answer):
-    f = student_function(answer, "vee")
+def check_vee(f):
     for a in VEE_VECTORS:
         a = np.array(a)
         M = hat(a)
@@ -439,6 +438,7 @@ def _angle_result(value, where: str) -> float:
 @exercise(
     "01.4",
     kind="implement",
+    function="angle_between",
     todo="write angle_between(a, b), returning the angle in radians, in [0, pi]",
     verified="the angle within 1e-12 rad up to 1e-3 rad from 0 and pi (1e-9 relative "
     "elsewhere) for 47 pairs of any length, incl. parallel and antiparallel "
@@ -454,8 +454,7 @@ def _angle_result(value, where: str) -> float:
         "conditioned at every angle.",
     ),
 )
-def check_angle_between(answer):
-    f = student_function(answer, "angle_between")
+def check_angle_between(f):
     for a, b, what in ANGLE_CASES:
         a, b = np.array(a), np.array(b)
         expected = reference_angle(a, b)

@@ -21,7 +21,7 @@ from ..rotation import rotx, roty, rotz
 from ..rotvec import rotvec_to_matrix
 from ..transform import make_transform, transform_inverse, transform_points
 from ._diagnosis import Mistake, as_result_array, diagnose
-from ._framework import NotYetRight, call, exercise, fmt, require_attempt, student_function
+from ._framework import NotYetRight, call, exercise, fmt, require_attempt
 from ._language import say
 from ._shortcuts import INVERSES
 from ._symbolic import derived_from, sympy_answer, vanishes
@@ -96,6 +96,7 @@ def _three_parts(result, symbols):
 @exercise(
     "02.1",
     kind="derive",
+    function="euler_zyx_in_so3",
     todo="write euler_zyx_in_so3(yaw, pitch, roll): build the elementary rotations "
     "yourself, multiply them Z-Y-X and return (R, gram, det) as the task says",
     verified="sympy: your R = Rz(yaw) Ry(pitch) Rx(roll), built without the library's "
@@ -124,10 +125,9 @@ def _three_parts(result, symbols):
         "sympy.rot_ccw_axis3",
     ),
 )
-def check_euler_product_is_rotation(answer):
+def check_euler_product_is_rotation(f):
     import sympy as sp
 
-    f = student_function(answer, "euler_zyx_in_so3")
     for names in reversed(EULER_NAMES):  # the task's names last: their parts are checked on
         symbols = sp.symbols(names, real=True)
         R, gram, det = _three_parts(call(f, *symbols), symbols)
@@ -318,6 +318,7 @@ def _transform_text(T) -> str:
 @exercise(
     "02.3",
     kind="implement",
+    function="invert_transform",
     todo="write invert_transform(T), returning the inverse of the 4x4 transform T, "
     "built from its blocks",
     verified="T^-1 T = I for 5 transforms, incl. the identity, a pure translation and a "
@@ -332,8 +333,7 @@ def _transform_text(T) -> str:
     ),
     forbidden=INVERSES + ("slamcourse.transform_inverse", "slamcourse.symbolic.transform_inverse"),
 )
-def check_invert_transform(answer):
-    f = student_function(answer, "invert_transform")
+def check_invert_transform(f):
     for R, t in TRANSFORMS:
         t = np.array(t)
         T = make_transform(R, t)

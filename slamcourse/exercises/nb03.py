@@ -32,7 +32,6 @@ from ._framework import (
     fmt_size,
     one_line,
     require_attempt,
-    student_function,
 )
 from ._language import say
 from ._symbolic import derived_from, sympy_answer
@@ -121,6 +120,7 @@ def _rodrigues_mistakes(axis, angle):
 @exercise(
     "03.1",
     kind="implement",
+    function="rodrigues",
     todo="write the body of rodrigues(axis, angle) and run the check again",
     verified="rodrigues is Rodrigues' formula to 1e-12 at every angle: checked to 1e-13 for "
     "non-unit axes, θ = 0, θ = pi, a negative angle and, four per decade, angles "
@@ -142,8 +142,7 @@ def _rodrigues_mistakes(axis, angle):
         "scipy.linalg.expm",
     ),
 )
-def _check_rodrigues(answer):
-    rodrigues = student_function(answer, "rodrigues")
+def _check_rodrigues(rodrigues):
     for axis, angle in RODRIGUES_CASES:
         with np.errstate(all="ignore"):
             result = call(rodrigues, np.array(axis), angle)
@@ -208,6 +207,7 @@ def _angle_parts(f, R, symbols, where):
 @exercise(
     "03.2",
     kind="derive",
+    function="angle_parts",
     todo="write angle_parts(R): for a symbolic 3x3 matrix R return (cos_theta, "
     "sin_theta_n), expressions in the entries of R",
     verified="sympy: for a generic matrix your expressions are (tr R - 1)/2 and "
@@ -222,10 +222,9 @@ def _angle_parts(f, R, symbols, where):
         " R - 1)/2 and sin(theta) n = (R - R^T)^vee / 2.",
     ),
 )
-def _check_angle_parts(answer):
+def _check_angle_parts(f):
     from ..symbolic import matrix, rodrigues, vee
 
-    f = student_function(answer, "angle_parts")
     symbols = [*_AXIS, _THETA]
     where = say("for Rodrigues' matrix of n = [n1, n2, n3], θ")
     got_cos, got_sin = _angle_parts(f, rodrigues(_AXIS, _THETA), symbols, where)
@@ -339,6 +338,7 @@ def _split_axis_angle(result, where):
 @exercise(
     "03.3",
     kind="implement",
+    function="axis_angle_from_eigenvector",
     todo="write the body of axis_angle_from_eigenvector(R) and run the check again",
     verified="the axis is a unit eigenvector of eigenvalue 1 and (axis, angle) rebuilds R, "
     "also at θ = 0 and θ = pi",
@@ -356,8 +356,7 @@ def _split_axis_angle(result, where):
         "scipy.spatial.transform.Rotation",
     ),
 )
-def _check_eigenvector(answer):
-    fn = student_function(answer, "axis_angle_from_eigenvector")
+def _check_eigenvector(fn):
     for axis, angle in EIGEN_CASES:
         R = sc.axis_angle_to_matrix(axis, angle)
         where = say("for θ = {angle:g} about {axis}", angle=angle, axis=fmt(axis))
@@ -701,6 +700,7 @@ def _check_one_inverse(fn, axis, angle):
 @exercise(
     "03.5",
     kind="implement",
+    function="matrix_to_rotvec",
     todo="write the body of matrix_to_rotvec(R) and run the check again",
     verified="matrix_to_rotvec is accurate to 1e-12 (relative) at every angle: checked to "
     "1e-13 at θ = 0, 1, 2 and pi and, four per decade and for two axes, from 0.1 "
@@ -725,7 +725,6 @@ def _check_one_inverse(fn, axis, angle):
         "scipy.linalg.logm",
     ),
 )
-def _check_inverse(answer):
-    fn = student_function(answer, "matrix_to_rotvec")
+def _check_inverse(fn):
     for axis, angle in INVERSE_CASES:
         _check_one_inverse(fn, axis, angle)

@@ -22,7 +22,7 @@ import sympy as sp
 import slamcourse as sc
 
 from ._diagnosis import as_result_array, close
-from ._framework import NotYetRight, call, exercise, fmt, require_attempt, student_function
+from ._framework import NotYetRight, call, exercise, fmt, require_attempt
 from ._language import say
 
 
@@ -278,6 +278,7 @@ def _diagnose_extraction(got, expected, R, where) -> None:
 @exercise(
     "04.1",
     kind="implement",
+    function="euler_from_matrix",
     todo="write the body of euler_from_matrix(R) and run the check again",
     verified="euler_from_matrix reads (yaw, pitch, roll) to 1e-10 rad with atan2, also "
     "from 1e-1 rad down to the float pi/2 next to both locks, tests the lock as the "
@@ -300,8 +301,7 @@ def _diagnose_extraction(got, expected, R, where) -> None:
         "scipy.spatial.transform.Rotation",
     ),
 )
-def _check_euler_extraction(answer):
-    fn = student_function(answer, "euler_from_matrix")
+def _check_euler_extraction(fn):
     for where, R, expected in (*_extraction_cases(), *_sweep_cases()):
         got = as_result_array(call(fn, R), (3,), say("(yaw, pitch, roll) {where}", where=where))
         if _same_angles(got, expected):

@@ -14,7 +14,7 @@ import numpy as np
 import slamcourse as sc
 
 from ._diagnosis import Mistake, as_result_array, diagnose
-from ._framework import NotYetRight, call, exercise, fmt, require_attempt, student_function
+from ._framework import NotYetRight, call, exercise, fmt, require_attempt
 from ._language import say
 
 # --- wrong products, as a student would write them ------------------------------------------
@@ -81,6 +81,7 @@ def _product_cases():
 @exercise(
     "05.1",
     kind="implement",
+    function="quat_product",
     todo="write quat_product(qa, qb), the Hamilton product of two quaternions [w, x, y, z]",
     verified="quat_product is the Hamilton product: ij = k, jk = i, ki = j, i^2 = -1, the "
     "identity, general and unit quaternions",
@@ -92,8 +93,7 @@ def _product_cases():
     ),
     forbidden=("slamcourse.quat_multiply", "scipy.spatial.transform.Rotation"),
 )
-def _check_quat_product(answer):
-    f = student_function(answer, "quat_product")
+def _check_quat_product(f):
     for where, qa, qb in _product_cases():
         qa, qb = np.array(qa), np.array(qb)
         got = as_result_array(call(f, qa, qb), (4,), "quat_product(qa, qb)")
@@ -190,6 +190,7 @@ def _matrix_cases():
 @exercise(
     "05.2",
     kind="implement",
+    function="quat_matrices",
     todo="write quat_matrices(q) returning the 4x4 matrices (q_plus, q_oplus)",
     verified="q_plus p = q p and q_oplus p = p q: q_a q_b = q_a^+ q_b = q_b^⊕ q_a",
     hints=(
@@ -201,8 +202,7 @@ def _matrix_cases():
     ),
     forbidden=("slamcourse.symbolic.quat_left_matrix", "slamcourse.symbolic.quat_right_matrix"),
 )
-def _check_quat_matrices(answer):
-    f = student_function(answer, "quat_matrices")
+def _check_quat_matrices(f):
     for where, q in _matrix_cases():
         q = np.array(q)
         plus, oplus = _pair(call(f, q), "quat_matrices(q)")
@@ -286,6 +286,7 @@ def _rotate_cases():
 @exercise(
     "05.3",
     kind="implement",
+    function="rotate_point",
     todo="write rotate_point(axis, angle, p): build q from the axis and angle, return the "
     "vector part of q [0, p] q^-1",
     verified="rotate_point turns p by the angle about the axis (unit or not), also at 0 and pi "
@@ -305,8 +306,7 @@ def _rotate_cases():
         "scipy.spatial.transform.Rotation",
     ),
 )
-def _check_rotate_point(answer):
-    f = student_function(answer, "rotate_point")
+def _check_rotate_point(f):
     for where, axis, angle, p in _rotate_cases():
         axis, p = np.array(axis), np.array(p)
         got = as_result_array(call(f, axis, angle, p), (3,), "rotate_point(axis, angle, p)")
@@ -464,6 +464,7 @@ def _shepperd_mistakes(R, q, got, where):
 @exercise(
     "05.4",
     kind="implement",
+    function="quat_from_matrix",
     todo="write quat_from_matrix(R) with Shepperd's method (the largest of the four 4 q_i^2 first)",
     verified="quat_from_matrix takes each of the four branches where it is the largest and is "
     "accurate to 1e-12 (up to the sign ±q) also for 4 q0² from 0.3 down to 1e-9 "
@@ -483,8 +484,7 @@ def _shepperd_mistakes(R, q, got, where):
         "scipy.spatial.transform.Rotation",
     ),
 )
-def _check_shepperd(answer):
-    f = student_function(answer, "quat_from_matrix")
+def _check_shepperd(f):
     for where, R in (*_shepperd_cases(), *_shepperd_sweep_cases()):
         q = sc.matrix_to_quat(R)
         got = call(f, R)
@@ -615,6 +615,7 @@ def _nlerp_mistake(q0, q1, t, where):
 @exercise(
     "05.5",
     kind="implement",
+    function="slerp",
     todo="write slerp(q0, q1, t) for unit quaternions q0, q1 and a number t in [0, 1]",
     verified="slerp takes the shorter arc (q1 -> -q1 when q0 . q1 < 0), turns at constant speed, "
     "hits both ends, stays finite for (nearly) parallel quaternions, and is accurate to "
@@ -634,8 +635,7 @@ def _nlerp_mistake(q0, q1, t, where):
         "scipy.spatial.transform.Rotation",
     ),
 )
-def _check_slerp(answer):
-    f = student_function(answer, "slerp")
+def _check_slerp(f):
     for where, q0, q1, t in (*_slerp_cases(), *_slerp_sweep_cases()):
         got = np.asarray(call(f, q0, q1, t), dtype=float)
         if got.shape == (4,) and not np.all(np.isfinite(got)):
@@ -828,6 +828,7 @@ def _update_cases():
 @exercise(
     "05.7",
     kind="implement",
+    function="small_update",
     todo="write small_update(q, delta): q turned by the small body-frame rotation vector delta, to "
     "first order, as a unit quaternion",
     verified="small_update is q [1, δ/2] / |q [1, δ/2]|: the first-order quaternion of δ, on "
@@ -845,8 +846,7 @@ def _update_cases():
         "scipy.spatial.transform.Rotation",
     ),
 )
-def _check_small_update(answer):
-    f = student_function(answer, "small_update")
+def _check_small_update(f):
     for where, q, delta in _update_cases():
         got = as_result_array(
             call(f, q, delta), (4,), say("small_update(q, delta) {where}", where=where)
@@ -1076,6 +1076,7 @@ def _matrix_update_mistakes(R, delta, where):
 @exercise(
     "05.8",
     kind="implement",
+    function="update_rotation",
     todo="write update_rotation(R, delta): R exp(δ^), with Rodrigues' formula written yourself",
     verified="update_rotation is R exp(δ^), the body-frame update, accurate to 1e-12 from "
     "|δ| = 0.5 down to 1e-9 and at δ = 0 (not R + δ^, not R (I + δ^) projected or not, "
@@ -1098,8 +1099,7 @@ def _matrix_update_mistakes(R, delta, where):
         "scipy.linalg.expm",
     ),
 )
-def _check_update_rotation(answer):
-    f = student_function(answer, "update_rotation")
+def _check_update_rotation(f):
     for where, R, delta in _matrix_update_cases():
         got = call(f, R, delta)
         if np.asarray(got).shape == (3, 3) and not np.all(np.isfinite(np.asarray(got, float))):

@@ -36,7 +36,6 @@ from ._framework import (
     fmt,
     require_attempt,
     require_no_loop,
-    student_function,
 )
 from ._language import say
 from ._shortcuts import INVERSES
@@ -201,6 +200,7 @@ def _require_no_loop(fn, name: str) -> None:
 @exercise(
     "06.3",
     kind="implement",
+    function="make_transforms",
     todo="write the body of make_transforms(R, t) and run the check again",
     verified="make_transforms builds [[R_i, t_i], [0, 1]] for every pose of a batch (5, 1 "
     "and 0 poses) from blocks, without a Python loop",
@@ -212,8 +212,7 @@ def _require_no_loop(fn, name: str) -> None:
     ),
     forbidden=("slamcourse.make_transform", "scipy.spatial.transform.RigidTransform"),
 )
-def _check_make_transforms(answer):
-    fn = student_function(answer, "make_transforms")
+def _check_make_transforms(fn):
     for where, R, t in _transform_cases():
         got = as_result_array(
             call(fn, R, t), (len(R), 4, 4), say("make_transforms(R, t) {where}", where=where)
@@ -333,6 +332,7 @@ def _refuses(fn, A, b):
 @exercise(
     "06.1",
     kind="implement",
+    function="solve_cholesky",
     todo="write the body of solve_cholesky(A, b) and run the check again",
     verified="solve_cholesky solves A x = b for 1 x 1 up to 50 x 50 symmetric positive "
     "definite A (also with condition number 1e6) and raises LinAlgError for an "
@@ -354,8 +354,7 @@ def _refuses(fn, A, b):
         "scipy.sparse.linalg.spsolve_triangular",
     ),
 )
-def _check_solve_cholesky(answer):
-    fn = student_function(answer, "solve_cholesky")
+def _check_solve_cholesky(fn):
     for A, b in _cholesky_cases():
         n = len(b)
         where = say(
@@ -508,6 +507,7 @@ def _two_robot_mistakes(q1, t1, q2, t2, p1):
 @exercise(
     "06.4",
     kind="implement",
+    function="point_in_robot2",
     todo="write the body of point_in_robot2(q1, t1, q2, t2, p1) and run the check again",
     verified="point_in_robot2 gives (-0.0309731, 0.73499, 0.296108) for the syllabus's data "
     "and the right point for random and identity poses",
@@ -528,8 +528,7 @@ def _two_robot_mistakes(q1, t1, q2, t2, p1):
         "scipy.spatial.transform.Rotation",
     ),
 )
-def _check_two_robots(answer):
-    fn = student_function(answer, "point_in_robot2")
+def _check_two_robots(fn):
     for where, (q1, t1, q2, t2, p1) in _two_robot_cases():
         got = as_result_array(
             call(fn, q1, t1, q2, t2, p1), (3,), say("point_in_robot2 {where}", where=where)
@@ -618,6 +617,7 @@ def _relative_pose_mistakes(T_wa, T_wb):
 @exercise(
     "06.5",
     kind="implement",
+    function="relative_pose",
     todo="write the body of relative_pose(T_wa, T_wb) and run the check again",
     verified="relative_pose gives T_ab = T_wa^{-1} T_wb for random poses, the identity, "
     "equal poses and a 180-degree turn",
@@ -629,8 +629,7 @@ def _relative_pose_mistakes(T_wa, T_wb):
     ),
     forbidden=(*INVERSES, "slamcourse.transform_inverse", "scipy.spatial.transform.RigidTransform"),
 )
-def _check_relative_pose(answer):
-    fn = student_function(answer, "relative_pose")
+def _check_relative_pose(fn):
     for where, T_wa, T_wb in _relative_pose_cases():
         got = as_result_array(
             call(fn, T_wa, T_wb), (4, 4), say("relative_pose {where}", where=where)
@@ -721,6 +720,7 @@ def _is_nan(value) -> bool:
 @exercise(
     "06.6",
     kind="implement",
+    function="rotation_travelled",
     todo="write the body of rotation_travelled(poses) and run the check again",
     verified="rotation_travelled sums the angles of the steps R_i^T R_{i+1}: 2 pi for a full "
     "turn, 20 degrees across yaw ±180, 0 for equal poses and a single pose",
@@ -732,8 +732,7 @@ def _is_nan(value) -> bool:
         "over the steps",
     ),
 )
-def _check_rotation_travelled(answer):
-    fn = student_function(answer, "rotation_travelled")
+def _check_rotation_travelled(fn):
     for where, poses in _travel_cases():
         with np.errstate(invalid="ignore"):  # arccos(1 + 4e-16) is diagnosed, not warned about
             result = call(fn, poses)
