@@ -26,6 +26,18 @@ from ._framework import NotYetRight, call, exercise, fmt, require_attempt
 from ._language import say
 
 
+def _parts(answer, count: int, diagnosis: str, tip: str) -> tuple:
+    """The ``count`` parts of an answer handed over as a tuple, none still the placeholder.
+
+    A placeholder, or a tuple still holding one, is not attempted; anything but a tuple or list
+    of ``count`` is not yet right, with ``diagnosis`` and ``tip``.
+    """
+    require_attempt(answer, parts=True)
+    if not (isinstance(answer, tuple | list) and len(answer) == count):
+        raise NotYetRight(diagnosis, tip)
+    return tuple(answer)
+
+
 def _wrapped(angles):
     """Angles mapped to (-pi, pi], to compare triples modulo full turns."""
     return np.angle(np.exp(1j * np.asarray(angles, dtype=float)))
@@ -388,14 +400,14 @@ def _check_twin(answer, given, sign):
     ),
 )
 def _check_twins(answer):
-    require_attempt(answer, parts=True)
-    if not (isinstance(answer, tuple | list) and len(answer) == 2):
-        raise NotYetRight(
-            say("expected the pair (triple_up, triple_down), got {got}", got=fmt(answer)),
-            say("check('04.2', (triple_up, triple_down))"),
-        )
-    _check_twin(answer[0], GIVEN_UP, +1)
-    _check_twin(answer[1], GIVEN_DOWN, -1)
+    triple_up, triple_down = _parts(
+        answer,
+        2,
+        say("expected the pair (triple_up, triple_down), got {got}", got=fmt(answer)),
+        say("check('04.2', (triple_up, triple_down))"),
+    )
+    _check_twin(triple_up, GIVEN_UP, +1)
+    _check_twin(triple_down, GIVEN_DOWN, -1)
 
 
 # --- 04.3 -------------------------------------------------------------------------------------
@@ -566,14 +578,14 @@ def _check_sequence_matrix(value) -> None:
     ),
 )
 def _check_locked_combinations(answer):
-    require_attempt(answer, parts=True)
-    if not (isinstance(answer, tuple | list) and len(answer) == 3):
-        raise NotYetRight(
-            say("expected the triple (R_xyz, up, down), got {got}", got=fmt(answer)),
-            say("check('04.4', (R_xyz, up, down))"),
-        )
-    _check_sequence_matrix(answer[0])
-    up, down = _as_combination(answer[1], "+pi/2"), _as_combination(answer[2], "-pi/2")
+    R_xyz, up, down = _parts(
+        answer,
+        3,
+        say("expected the triple (R_xyz, up, down), got {got}", got=fmt(answer)),
+        say("check('04.4', (R_xyz, up, down))"),
+    )
+    _check_sequence_matrix(R_xyz)
+    up, down = _as_combination(up, "+pi/2"), _as_combination(down, "-pi/2")
     right_up, right_down = LOCKED_COMBINATIONS
     if _same_up_to_sign(up, right_up) and _same_up_to_sign(down, right_down):
         return
