@@ -247,6 +247,17 @@ def require_attempt(answer, *, parts: bool = False) -> None:
         raise NotAttempted
 
 
+def parts_of(value, count: int, diagnosis: str, tip: str) -> tuple:
+    """The ``count`` parts of an answer (or a result) handed over as a tuple or list.
+
+    Anything else, or another number of parts, is :class:`NotYetRight` with ``diagnosis`` and
+    ``tip`` (what the check says of it, made before it is known to be needed).
+    """
+    if not (isinstance(value, tuple | list) and len(value) == count):
+        raise NotYetRight(diagnosis, tip)
+    return tuple(value)
+
+
 def student_function(answer, name: str):
     """Return ``answer`` if it is a function; the placeholder gives :class:`NotAttempted`."""
     if is_placeholder(answer):

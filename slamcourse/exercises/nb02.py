@@ -21,7 +21,7 @@ from ..rotation import rotx, roty, rotz
 from ..rotvec import rotvec_to_matrix
 from ..transform import make_transform, transform_inverse, transform_points
 from ._diagnosis import Mistake, as_result_array, diagnose
-from ._framework import NotYetRight, call, exercise, fmt, require_attempt
+from ._framework import NotYetRight, call, exercise, fmt, parts_of, require_attempt
 from ._language import say
 from ._shortcuts import INVERSES
 from ._symbolic import derived_from, sympy_answer, vanishes
@@ -457,13 +457,15 @@ def _check_mount(value) -> None:
 )
 def check_camera_points_in_world(answer):
     require_attempt(answer)
-    if not isinstance(answer, tuple | list) or len(answer) != 2:
-        raise NotYetRight(
-            say("hand over two things: (T_RC, points_W)"), say('check("02.4", (T_RC, points_W))')
-        )
+    mount, points_W = parts_of(
+        answer,
+        2,
+        say("hand over two things: (T_RC, points_W)"),
+        say('check("02.4", (T_RC, points_W))'),
+    )
     require_attempt(answer, parts=True)
-    _check_mount(answer[0])
-    got = as_result_array(answer[1], (3, 3), "points_W")
+    _check_mount(mount)
+    got = as_result_array(points_W, (3, 3), "points_W")
     T_WC = T_WR @ T_RC
     expected = transform_points(T_WC, POINTS_C)
     diagnose(

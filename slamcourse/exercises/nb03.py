@@ -31,6 +31,7 @@ from ._framework import (
     fmt,
     fmt_size,
     one_line,
+    parts_of,
     require_attempt,
 )
 from ._language import say
@@ -179,17 +180,18 @@ def _trace_tip() -> str:
 def _angle_parts(f, R, symbols, where):
     """The student's ``(cos_theta, sin_theta_n)`` for ``R`` as a 1x1 and a 3x1 sympy Matrix."""
     result = call(f, R)
-    if not (isinstance(result, tuple | list) and len(result) == 2):
-        raise NotYetRight(
-            say(
-                "{where}, expected a pair (cos_theta, sin_theta_n), got {got}",
-                where=where,
-                got=type(result).__name__,
-            ),
-            say("return cos_theta, sin_theta_n"),
-        )
-    cos_part = sympy_answer(result[0], symbols, say("cos_theta {where}", where=where))
-    sin_part = sympy_answer(result[1], symbols, say("sin_theta_n {where}", where=where))
+    cos_theta, sin_theta_n = parts_of(
+        result,
+        2,
+        say(
+            "{where}, expected a pair (cos_theta, sin_theta_n), got {got}",
+            where=where,
+            got=type(result).__name__,
+        ),
+        say("return cos_theta, sin_theta_n"),
+    )
+    cos_part = sympy_answer(cos_theta, symbols, say("cos_theta {where}", where=where))
+    sin_part = sympy_answer(sin_theta_n, symbols, say("sin_theta_n {where}", where=where))
     if cos_part.shape != (1, 1) or len(sin_part) != 3:
         raise NotYetRight(
             say(

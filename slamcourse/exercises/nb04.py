@@ -22,20 +22,8 @@ import sympy as sp
 import slamcourse as sc
 
 from ._diagnosis import as_result_array, close
-from ._framework import NotYetRight, call, exercise, fmt, require_attempt
+from ._framework import NotYetRight, call, exercise, fmt, parts_of, require_attempt
 from ._language import say
-
-
-def _parts(answer, count: int, diagnosis: str, tip: str) -> tuple:
-    """The ``count`` parts of an answer handed over as a tuple, none still the placeholder.
-
-    A placeholder, or a tuple still holding one, is not attempted; anything but a tuple or list
-    of ``count`` is not yet right, with ``diagnosis`` and ``tip``.
-    """
-    require_attempt(answer, parts=True)
-    if not (isinstance(answer, tuple | list) and len(answer) == count):
-        raise NotYetRight(diagnosis, tip)
-    return tuple(answer)
 
 
 def _wrapped(angles):
@@ -400,7 +388,8 @@ def _check_twin(answer, given, sign):
     ),
 )
 def _check_twins(answer):
-    triple_up, triple_down = _parts(
+    require_attempt(answer, parts=True)
+    triple_up, triple_down = parts_of(
         answer,
         2,
         say("expected the pair (triple_up, triple_down), got {got}", got=fmt(answer)),
@@ -578,7 +567,8 @@ def _check_sequence_matrix(value) -> None:
     ),
 )
 def _check_locked_combinations(answer):
-    R_xyz, up, down = _parts(
+    require_attempt(answer, parts=True)
+    R_xyz, up, down = parts_of(
         answer,
         3,
         say("expected the triple (R_xyz, up, down), got {got}", got=fmt(answer)),

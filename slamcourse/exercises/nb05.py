@@ -14,7 +14,7 @@ import numpy as np
 import slamcourse as sc
 
 from ._diagnosis import Mistake, as_result_array, diagnose
-from ._framework import NotYetRight, call, exercise, fmt, require_attempt
+from ._framework import NotYetRight, call, exercise, fmt, parts_of, require_attempt
 from ._language import say
 
 # --- wrong products, as a student would write them ------------------------------------------
@@ -165,16 +165,17 @@ def _right_matrix(q):
 
 def _pair(value, name: str):
     """The student's ``(q_plus, q_oplus)`` as two 4x4 arrays."""
-    if not isinstance(value, (tuple, list)) or len(value) != 2:
-        raise NotYetRight(
-            say(
-                "{name} should return two matrices (q_plus, q_oplus), got {got}",
-                name=name,
-                got=type(value).__name__,
-            ),
-            say("return the pair of matrices, q^+ first"),
-        )
-    return tuple(as_result_array(m, (4, 4), f"{name}[{i}]") for i, m in enumerate(value))
+    pair = parts_of(
+        value,
+        2,
+        say(
+            "{name} should return two matrices (q_plus, q_oplus), got {got}",
+            name=name,
+            got=type(value).__name__,
+        ),
+        say("return the pair of matrices, q^+ first"),
+    )
+    return tuple(as_result_array(m, (4, 4), f"{name}[{i}]") for i, m in enumerate(pair))
 
 
 def _matrix_cases():
