@@ -2,11 +2,35 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from ._framework import NotYetRight, require_attempt
 from ._language import say
 
 #: The name under which a result typed in (or simplified away) is reported.
 TYPED_RESULT = "typed result"
+
+
+def read_by_sympy(convert: Callable, value, diagnosis: str, tip: str):
+    """``convert(value)``: the student's value read by sympy (``sp.Matrix``, ``sp.sympify``).
+
+    Where sympy cannot read it (a ``TypeError`` or a ``ValueError``, of which sympy's
+    ``SympifyError`` is one), :class:`NotYetRight` with ``diagnosis`` and ``tip`` (what the check
+    says of it, made before it is known to be needed).
+    """
+    try:
+        return convert(value)
+    except (TypeError, ValueError):
+        raise NotYetRight(diagnosis, tip) from None
+
+
+def _as_matrix(value):
+    """``value`` as a sympy Matrix: a list, tuple or matrix as it is, one expression as 1x1."""
+    import sympy as sp
+
+    if isinstance(value, list | tuple | sp.MatrixBase):
+        return sp.Matrix(value)
+    return sp.Matrix([sp.sympify(value, strict=True)])
 
 
 def sympy_answer(value, symbols, what: str):
@@ -32,24 +56,13 @@ def sympy_answer(value, symbols, what: str):
     NotYetRight
         If ``value`` is no sympy expression or uses symbols the task does not define.
     """
-    import sympy as sp
-
     require_attempt(value)
-    try:
-        expr = (
-            sp.Matrix(value)
-            if isinstance(value, list | tuple | sp.MatrixBase)
-            else sp.Matrix([sp.sympify(value, strict=True)])
-        )
-    except (TypeError, ValueError, sp.SympifyError):
-        raise NotYetRight(
-            say(
-                "{what} should be a sympy expression, got {got}",
-                what=what,
-                got=type(value).__name__,
-            ),
-            say("build it from sympy symbols, e.g. with sp.Matrix([...])"),
-        ) from None
+    expr = read_by_sympy(
+        _as_matrix,
+        value,
+        say("{what} should be a sympy expression, got {got}", what=what, got=type(value).__name__),
+        say("build it from sympy symbols, e.g. with sp.Matrix([...])"),
+    )
     by_name = {s.name: s for s in symbols}
     unknown = sorted(s.name for s in expr.free_symbols if s.name not in by_name)
     if unknown:

@@ -27,7 +27,7 @@ from ._framework import (
     prescribed_tolerance,
 )
 from ._language import Text, english_of, say
-from ._symbolic import sympy_answer
+from ._symbolic import read_by_sympy, sympy_answer
 
 
 def _rot2(theta: float) -> np.ndarray:
@@ -144,17 +144,12 @@ def _determinant_entries(result, where: str):
             ),
             "determinant not collected",
         )
-    try:
-        got = sp.Matrix(result)
-    except (TypeError, ValueError):
-        raise NotYetRight(
-            say(
-                "{where}, expected a sympy Matrix, got {got}",
-                where=where,
-                got=type(result).__name__,
-            ),
-            say("return sp.Matrix([x, y, z])"),
-        ) from None
+    got = read_by_sympy(
+        sp.Matrix,
+        result,
+        say("{where}, expected a sympy Matrix, got {got}", where=where, got=type(result).__name__),
+        say("return sp.Matrix([x, y, z])"),
+    )
     if len(got) != 3:
         raise NotYetRight(
             say(

@@ -24,6 +24,7 @@ import slamcourse as sc
 from ._diagnosis import as_result_array, close
 from ._framework import NotYetRight, call, exercise, fmt, parts_of, require_attempt
 from ._language import say
+from ._symbolic import read_by_sympy
 
 
 def _wrapped(angles):
@@ -474,17 +475,16 @@ LOCKED_COMBINATIONS = (_A + _C, _A - _C)
 
 def _as_combination(value, lock):
     """The student's expression in a and c (symbols matched by name), or a diagnosis."""
-    try:
-        expr = sp.sympify(value)
-    except (sp.SympifyError, TypeError):
-        raise NotYetRight(
-            say(
-                "at b = {lock}: expected a sympy expression in a and c, got {got}",
-                lock=lock,
-                got=type(value).__name__,
-            ),
-            say("e.g. up = a - 2*c"),
-        ) from None
+    expr = read_by_sympy(
+        sp.sympify,
+        value,
+        say(
+            "at b = {lock}: expected a sympy expression in a and c, got {got}",
+            lock=lock,
+            got=type(value).__name__,
+        ),
+        say("e.g. up = a - 2*c"),
+    )
     if not isinstance(expr, sp.Expr) or isinstance(expr, sp.MatrixBase):
         raise NotYetRight(
             say(
