@@ -20,7 +20,8 @@ Tools for writing checks:
 
 - :func:`call` calls the student's function on a *copy* of the test input and turns a placeholder
   result (``...`` or ``None``) into :class:`NotAttempted` and an exception into a diagnosis;
-  :func:`require_attempt` does the same for an answer that is a value;
+  :func:`require_attempt` does the same for an answer that is a value, and :func:`parts_of`
+  takes an answer handed over as a tuple apart;
 - ``_diagnosis.py``: :func:`~._diagnosis.as_result_array` turns what came back into a float
   array of the expected shape; :class:`~._diagnosis.Mistake` and
   :func:`~._diagnosis.diagnose` compare a wrong answer with the typical mistakes, so the
