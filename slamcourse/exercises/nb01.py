@@ -15,22 +15,19 @@ import math
 import numpy as np
 
 from ..skew import hat
+from ._diagnosis import Mistake, as_result_array, diagnose
 from ._framework import (
-    Mistake,
     NotYetRight,
-    as_result_array,
     call,
-    diagnose,
     exercise,
     expect_refusal,
     fmt,
     fmt_size,
     number_near,
     prescribed_tolerance,
-    student_function,
 )
 from ._language import Text, english_of, say
-from ._symbolic import sympy_answer
+from ._symbolic import read_by_sympy, sympy_answer
 
 
 def _rot2(theta: float) -> np.ndarray:
@@ -55,6 +52,7 @@ POSES_2D = [
 @exercise(
     "01.1",
     kind="implement",
+    function="body_to_world_2d",
     todo="write body_to_world_2d(x, y, theta, p_body), returning the world coordinates of "
     "the robot-frame point p_body",
     verified="p_W = R(theta) p_B + t for 6 poses, incl. theta = 0, pi/2, pi, negative theta "
@@ -68,8 +66,7 @@ POSES_2D = [
         "cos theta]] and t = (x, y).",
     ),
 )
-def check_body_to_world_2d(answer):
-    f = student_function(answer, "body_to_world_2d")
+def check_body_to_world_2d(f):
     for x, y, theta, p in POSES_2D:
         p, t, R = np.array(p), np.array([x, y]), _rot2(theta)
         where = say(
@@ -147,17 +144,12 @@ def _determinant_entries(result, where: str):
             ),
             "determinant not collected",
         )
-    try:
-        got = sp.Matrix(result)
-    except (TypeError, ValueError):
-        raise NotYetRight(
-            say(
-                "{where}, expected a sympy Matrix, got {got}",
-                where=where,
-                got=type(result).__name__,
-            ),
-            say("return sp.Matrix([x, y, z])"),
-        ) from None
+    got = read_by_sympy(
+        sp.Matrix,
+        result,
+        say("{where}, expected a sympy Matrix, got {got}", where=where, got=type(result).__name__),
+        say("return sp.Matrix([x, y, z])"),
+    )
     if len(got) != 3:
         raise NotYetRight(
             say(
@@ -173,6 +165,7 @@ def _determinant_entries(result, where: str):
 @exercise(
     "01.2",
     kind="derive",
+    function="cross_from_determinant",
     todo="write cross_from_determinant(a, b): expand the determinant with rows (i, j, k), "
     "a, b and return its coefficients of i, j, k as a 3x1 sp.Matrix",
     verified="sympy: your components equal a x b = [a2 b3 - a3 b2, a3 b1 - a1 b3, "
@@ -189,12 +182,11 @@ def _determinant_entries(result, where: str):
     ),
     forbidden=("sympy.Matrix.cross", "numpy.cross", "slamcourse.hat", "slamcourse.symbolic.hat"),
 )
-def check_cross_from_determinant(answer):
+def check_cross_from_determinant(f):
     import sympy as sp
 
     from ..symbolic import vector
 
-    f = student_function(answer, "cross_from_determinant")
     for name_a, name_b in CROSS_VECTORS:
         a, b = vector(name_a), vector(name_b)
         where = say("for the vectors {a}, {b}", a=name_a, b=name_b)
@@ -292,6 +284,7 @@ def _vee_mistakes(M, where: str):
 @exercise(
     "01.3",
     kind="implement",
+    function="vee",
     todo="write vee(M), returning the vector a with hat(a) = M, refusing a matrix that is "
     "not skew-symmetric",
     verified="vee(hat(a)) == a for 4 vectors incl. 0 and an axis; a matrix with "
@@ -307,8 +300,7 @@ def _vee_mistakes(M, where: str):
     ),
     forbidden=("slamcourse.vee", "slamcourse.symbolic.vee"),
 )
-def check_vee(answer):
-    f = student_function(answer, "vee")
+def check_vee(f):
     for a in VEE_VECTORS:
         a = np.array(a)
         M = hat(a)
@@ -441,6 +433,7 @@ def _angle_result(value, where: str) -> float:
 @exercise(
     "01.4",
     kind="implement",
+    function="angle_between",
     todo="write angle_between(a, b), returning the angle in radians, in [0, pi]",
     verified="the angle within 1e-12 rad up to 1e-3 rad from 0 and pi (1e-9 relative "
     "elsewhere) for 47 pairs of any length, incl. parallel and antiparallel "
@@ -456,8 +449,7 @@ def _angle_result(value, where: str) -> float:
         "conditioned at every angle.",
     ),
 )
-def check_angle_between(answer):
-    f = student_function(answer, "angle_between")
+def check_angle_between(f):
     for a, b, what in ANGLE_CASES:
         a, b = np.array(a), np.array(b)
         expected = reference_angle(a, b)

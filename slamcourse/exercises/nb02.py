@@ -20,18 +20,8 @@ import numpy as np
 from ..rotation import rotx, roty, rotz
 from ..rotvec import rotvec_to_matrix
 from ..transform import make_transform, transform_inverse, transform_points
-from ._framework import (
-    Mistake,
-    NotAttempted,
-    NotYetRight,
-    as_result_array,
-    call,
-    diagnose,
-    exercise,
-    fmt,
-    is_placeholder,
-    student_function,
-)
+from ._diagnosis import Mistake, as_result_array, diagnose
+from ._framework import NotYetRight, call, exercise, fmt, parts_of, require_attempt
 from ._language import say
 from ._shortcuts import INVERSES
 from ._symbolic import derived_from, sympy_answer, vanishes
@@ -106,6 +96,7 @@ def _three_parts(result, symbols):
 @exercise(
     "02.1",
     kind="derive",
+    function="euler_zyx_in_so3",
     todo="write euler_zyx_in_so3(yaw, pitch, roll): build the elementary rotations "
     "yourself, multiply them Z-Y-X and return (R, gram, det) as the task says",
     verified="sympy: your R = Rz(yaw) Ry(pitch) Rx(roll), built without the library's "
@@ -134,10 +125,9 @@ def _three_parts(result, symbols):
         "sympy.rot_ccw_axis3",
     ),
 )
-def check_euler_product_is_rotation(answer):
+def check_euler_product_is_rotation(f):
     import sympy as sp
 
-    f = student_function(answer, "euler_zyx_in_so3")
     for names in reversed(EULER_NAMES):  # the task's names last: their parts are checked on
         symbols = sp.symbols(names, real=True)
         R, gram, det = _three_parts(call(f, *symbols), symbols)
@@ -260,8 +250,7 @@ CANDIDATES_EXPLAINED = (
     reveal=CANDIDATES_EXPLAINED,
 )
 def check_which_are_rotations(answer):
-    if is_placeholder(answer):
-        raise NotAttempted
+    require_attempt(answer)
     if isinstance(answer, np.ndarray):
         answer = answer.tolist()
     if not isinstance(answer, list | tuple) or len(answer) != len(CANDIDATES):
@@ -276,8 +265,7 @@ def check_which_are_rotations(answer):
         )
     wrong = []
     for guess, (name, _, truth, _) in zip(answer, CANDIDATES, strict=True):
-        if is_placeholder(guess):
-            raise NotAttempted
+        require_attempt(guess)
         if not isinstance(guess, bool | np.bool_):
             raise NotYetRight(
                 say(
@@ -330,6 +318,7 @@ def _transform_text(T) -> str:
 @exercise(
     "02.3",
     kind="implement",
+    function="invert_transform",
     todo="write invert_transform(T), returning the inverse of the 4x4 transform T, "
     "built from its blocks",
     verified="T^-1 T = I for 5 transforms, incl. the identity, a pure translation and a "
@@ -344,8 +333,7 @@ def _transform_text(T) -> str:
     ),
     forbidden=INVERSES + ("slamcourse.transform_inverse", "slamcourse.symbolic.transform_inverse"),
 )
-def check_invert_transform(answer):
-    f = student_function(answer, "invert_transform")
+def check_invert_transform(f):
     for R, t in TRANSFORMS:
         t = np.array(t)
         T = make_transform(R, t)
@@ -468,16 +456,16 @@ def _check_mount(value) -> None:
     ),
 )
 def check_camera_points_in_world(answer):
-    if is_placeholder(answer):
-        raise NotAttempted
-    if not isinstance(answer, tuple | list) or len(answer) != 2:
-        raise NotYetRight(
-            say("hand over two things: (T_RC, points_W)"), say('check("02.4", (T_RC, points_W))')
-        )
-    if any(is_placeholder(part) for part in answer):
-        raise NotAttempted
-    _check_mount(answer[0])
-    got = as_result_array(answer[1], (3, 3), "points_W")
+    require_attempt(answer)
+    mount, points_W = parts_of(
+        answer,
+        2,
+        say("hand over two things: (T_RC, points_W)"),
+        say('check("02.4", (T_RC, points_W))'),
+    )
+    require_attempt(answer, parts=True)
+    _check_mount(mount)
+    got = as_result_array(points_W, (3, 3), "points_W")
     T_WC = T_WR @ T_RC
     expected = transform_points(T_WC, POINTS_C)
     diagnose(

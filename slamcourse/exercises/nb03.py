@@ -23,20 +23,16 @@ import sympy as sp
 
 import slamcourse as sc
 
+from ._diagnosis import Mistake, as_result_array, close, diagnose
 from ._framework import (
-    Mistake,
-    NotAttempted,
     NotYetRight,
-    as_result_array,
     call,
-    close,
-    diagnose,
     exercise,
     fmt,
     fmt_size,
-    is_placeholder,
     one_line,
-    student_function,
+    parts_of,
+    require_attempt,
 )
 from ._language import say
 from ._symbolic import derived_from, sympy_answer
@@ -125,6 +121,7 @@ def _rodrigues_mistakes(axis, angle):
 @exercise(
     "03.1",
     kind="implement",
+    function="rodrigues",
     todo="write the body of rodrigues(axis, angle) and run the check again",
     verified="rodrigues is Rodrigues' formula to 1e-12 at every angle: checked to 1e-13 for "
     "non-unit axes, θ = 0, θ = pi, a negative angle and, four per decade, angles "
@@ -146,8 +143,7 @@ def _rodrigues_mistakes(axis, angle):
         "scipy.linalg.expm",
     ),
 )
-def _check_rodrigues(answer):
-    rodrigues = student_function(answer, "rodrigues")
+def _check_rodrigues(rodrigues):
     for axis, angle in RODRIGUES_CASES:
         with np.errstate(all="ignore"):
             result = call(rodrigues, np.array(axis), angle)
@@ -184,17 +180,18 @@ def _trace_tip() -> str:
 def _angle_parts(f, R, symbols, where):
     """The student's ``(cos_theta, sin_theta_n)`` for ``R`` as a 1x1 and a 3x1 sympy Matrix."""
     result = call(f, R)
-    if not (isinstance(result, tuple | list) and len(result) == 2):
-        raise NotYetRight(
-            say(
-                "{where}, expected a pair (cos_theta, sin_theta_n), got {got}",
-                where=where,
-                got=type(result).__name__,
-            ),
-            say("return cos_theta, sin_theta_n"),
-        )
-    cos_part = sympy_answer(result[0], symbols, say("cos_theta {where}", where=where))
-    sin_part = sympy_answer(result[1], symbols, say("sin_theta_n {where}", where=where))
+    cos_theta, sin_theta_n = parts_of(
+        result,
+        2,
+        say(
+            "{where}, expected a pair (cos_theta, sin_theta_n), got {got}",
+            where=where,
+            got=type(result).__name__,
+        ),
+        say("return cos_theta, sin_theta_n"),
+    )
+    cos_part = sympy_answer(cos_theta, symbols, say("cos_theta {where}", where=where))
+    sin_part = sympy_answer(sin_theta_n, symbols, say("sin_theta_n {where}", where=where))
     if cos_part.shape != (1, 1) or len(sin_part) != 3:
         raise NotYetRight(
             say(
@@ -212,6 +209,7 @@ def _angle_parts(f, R, symbols, where):
 @exercise(
     "03.2",
     kind="derive",
+    function="angle_parts",
     todo="write angle_parts(R): for a symbolic 3x3 matrix R return (cos_theta, "
     "sin_theta_n), expressions in the entries of R",
     verified="sympy: for a generic matrix your expressions are (tr R - 1)/2 and "
@@ -226,10 +224,9 @@ def _angle_parts(f, R, symbols, where):
         " R - 1)/2 and sin(theta) n = (R - R^T)^vee / 2.",
     ),
 )
-def _check_angle_parts(answer):
+def _check_angle_parts(f):
     from ..symbolic import matrix, rodrigues, vee
 
-    f = student_function(answer, "angle_parts")
     symbols = [*_AXIS, _THETA]
     where = say("for Rodrigues' matrix of n = [n1, n2, n3], θ")
     got_cos, got_sin = _angle_parts(f, rodrigues(_AXIS, _THETA), symbols, where)
@@ -343,6 +340,7 @@ def _split_axis_angle(result, where):
 @exercise(
     "03.3",
     kind="implement",
+    function="axis_angle_from_eigenvector",
     todo="write the body of axis_angle_from_eigenvector(R) and run the check again",
     verified="the axis is a unit eigenvector of eigenvalue 1 and (axis, angle) rebuilds R, "
     "also at θ = 0 and θ = pi",
@@ -360,8 +358,7 @@ def _split_axis_angle(result, where):
         "scipy.spatial.transform.Rotation",
     ),
 )
-def _check_eigenvector(answer):
-    fn = student_function(answer, "axis_angle_from_eigenvector")
+def _check_eigenvector(fn):
     for axis, angle in EIGEN_CASES:
         R = sc.axis_angle_to_matrix(axis, angle)
         where = say("for θ = {angle:g} about {axis}", angle=angle, axis=fmt(axis))
@@ -481,10 +478,7 @@ def _predict_diagnoses():
     "no exception. slamcourse's atan2 form returns [1e-8, 0, 0] to full precision.",
 )
 def _check_prediction(answer):
-    if is_placeholder(answer) or (
-        isinstance(answer, tuple | list) and any(is_placeholder(a) for a in answer)
-    ):
-        raise NotAttempted
+    require_attempt(answer, parts=True)
     if not (
         isinstance(answer, tuple | list)
         and len(answer) == 2
@@ -708,6 +702,7 @@ def _check_one_inverse(fn, axis, angle):
 @exercise(
     "03.5",
     kind="implement",
+    function="matrix_to_rotvec",
     todo="write the body of matrix_to_rotvec(R) and run the check again",
     verified="matrix_to_rotvec is accurate to 1e-12 (relative) at every angle: checked to "
     "1e-13 at θ = 0, 1, 2 and pi and, four per decade and for two axes, from 0.1 "
@@ -732,7 +727,6 @@ def _check_one_inverse(fn, axis, angle):
         "scipy.linalg.logm",
     ),
 )
-def _check_inverse(answer):
-    fn = student_function(answer, "matrix_to_rotvec")
+def _check_inverse(fn):
     for axis, angle in INVERSE_CASES:
         _check_one_inverse(fn, axis, angle)

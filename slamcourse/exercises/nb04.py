@@ -21,26 +21,10 @@ import sympy as sp
 
 import slamcourse as sc
 
-from ._framework import (
-    NotAttempted,
-    NotYetRight,
-    as_result_array,
-    call,
-    close,
-    exercise,
-    fmt,
-    is_placeholder,
-    student_function,
-)
+from ._diagnosis import as_result_array, close
+from ._framework import NotYetRight, call, exercise, fmt, parts_of, require_attempt
 from ._language import say
-
-
-def _not_attempted_if_placeholder(answer) -> None:
-    """A placeholder, or a tuple still holding one, is not attempted yet."""
-    if is_placeholder(answer) or (
-        isinstance(answer, tuple | list) and any(is_placeholder(a) for a in answer)
-    ):
-        raise NotAttempted
+from ._symbolic import read_by_sympy
 
 
 def _wrapped(angles):
@@ -295,6 +279,7 @@ def _diagnose_extraction(got, expected, R, where) -> None:
 @exercise(
     "04.1",
     kind="implement",
+    function="euler_from_matrix",
     todo="write the body of euler_from_matrix(R) and run the check again",
     verified="euler_from_matrix reads (yaw, pitch, roll) to 1e-10 rad with atan2, also "
     "from 1e-1 rad down to the float pi/2 next to both locks, tests the lock as the "
@@ -317,8 +302,7 @@ def _diagnose_extraction(got, expected, R, where) -> None:
         "scipy.spatial.transform.Rotation",
     ),
 )
-def _check_euler_extraction(answer):
-    fn = student_function(answer, "euler_from_matrix")
+def _check_euler_extraction(fn):
     for where, R, expected in (*_extraction_cases(), *_sweep_cases()):
         got = as_result_array(call(fn, R), (3,), say("(yaw, pitch, roll) {where}", where=where))
         if _same_angles(got, expected):
@@ -405,14 +389,15 @@ def _check_twin(answer, given, sign):
     ),
 )
 def _check_twins(answer):
-    _not_attempted_if_placeholder(answer)
-    if not (isinstance(answer, tuple | list) and len(answer) == 2):
-        raise NotYetRight(
-            say("expected the pair (triple_up, triple_down), got {got}", got=fmt(answer)),
-            say("check('04.2', (triple_up, triple_down))"),
-        )
-    _check_twin(answer[0], GIVEN_UP, +1)
-    _check_twin(answer[1], GIVEN_DOWN, -1)
+    require_attempt(answer, parts=True)
+    triple_up, triple_down = parts_of(
+        answer,
+        2,
+        say("expected the pair (triple_up, triple_down), got {got}", got=fmt(answer)),
+        say("check('04.2', (triple_up, triple_down))"),
+    )
+    _check_twin(triple_up, GIVEN_UP, +1)
+    _check_twin(triple_down, GIVEN_DOWN, -1)
 
 
 # --- 04.3 -------------------------------------------------------------------------------------
@@ -465,7 +450,7 @@ def _roll_diagnosis(letter: str):
     "angle.",
 )
 def _check_roll_prediction(answer):
-    _not_attempted_if_placeholder(answer)
+    require_attempt(answer, parts=True)
     if not isinstance(answer, str):
         raise NotYetRight(
             say("expected one letter, got {got}", got=fmt(answer)), say('prediction = "x"')
@@ -490,17 +475,16 @@ LOCKED_COMBINATIONS = (_A + _C, _A - _C)
 
 def _as_combination(value, lock):
     """The student's expression in a and c (symbols matched by name), or a diagnosis."""
-    try:
-        expr = sp.sympify(value)
-    except (sp.SympifyError, TypeError):
-        raise NotYetRight(
-            say(
-                "at b = {lock}: expected a sympy expression in a and c, got {got}",
-                lock=lock,
-                got=type(value).__name__,
-            ),
-            say("e.g. up = a - 2*c"),
-        ) from None
+    expr = read_by_sympy(
+        sp.sympify,
+        value,
+        say(
+            "at b = {lock}: expected a sympy expression in a and c, got {got}",
+            lock=lock,
+            got=type(value).__name__,
+        ),
+        say("e.g. up = a - 2*c"),
+    )
     if not isinstance(expr, sp.Expr) or isinstance(expr, sp.MatrixBase):
         raise NotYetRight(
             say(
@@ -583,14 +567,15 @@ def _check_sequence_matrix(value) -> None:
     ),
 )
 def _check_locked_combinations(answer):
-    _not_attempted_if_placeholder(answer)
-    if not (isinstance(answer, tuple | list) and len(answer) == 3):
-        raise NotYetRight(
-            say("expected the triple (R_xyz, up, down), got {got}", got=fmt(answer)),
-            say("check('04.4', (R_xyz, up, down))"),
-        )
-    _check_sequence_matrix(answer[0])
-    up, down = _as_combination(answer[1], "+pi/2"), _as_combination(answer[2], "-pi/2")
+    require_attempt(answer, parts=True)
+    R_xyz, up, down = parts_of(
+        answer,
+        3,
+        say("expected the triple (R_xyz, up, down), got {got}", got=fmt(answer)),
+        say("check('04.4', (R_xyz, up, down))"),
+    )
+    _check_sequence_matrix(R_xyz)
+    up, down = _as_combination(up, "+pi/2"), _as_combination(down, "-pi/2")
     right_up, right_down = LOCKED_COMBINATIONS
     if _same_up_to_sign(up, right_up) and _same_up_to_sign(down, right_down):
         return
