@@ -8,6 +8,7 @@ from slamcourse.exercises import _diagnosis as dg
 from slamcourse.exercises import _framework as fw
 from slamcourse.exercises import _shortcuts as fw_shortcuts
 from slamcourse.exercises import check
+from slamcourse.exercises._language import english_of, speaking
 
 
 def _check_double(answer):
@@ -473,6 +474,33 @@ def test_up_to_sign_accepts_minus_the_answer_and_mistakes_of_either_sign():
     assert "by 1e-6" in mismatch_of(-q + [1e-6, 0, 0, 0], q, up_to_sign=True)
     with pytest.raises(fw.NotYetRight):
         dg.diagnose(-q, q, [], "for q")
+
+
+def test_case_first_puts_the_case_in_front_of_a_mistakes_diagnosis_in_every_language():
+    """``case_first`` shows "{where}: {diagnosis}" (in Chinese with a full-width colon); the tip
+    and the name are the mistake's, and an unnamed mistake is named by the line it shows."""
+
+    def wrong(mistake, **kwargs):
+        with pytest.raises(fw.NotYetRight) as raised:
+            dg.diagnose(-1.0, 1.0, [mistake], "for q = 1", **kwargs)
+        return raised.value
+
+    named = wrong(dg.Mistake(-1.0, "the conjugate", "tip", "conj"), case_first=True)
+    assert (named.diagnosis, named.hint, named.mistake) == (
+        "for q = 1: the conjugate",
+        "tip",
+        "conj",
+    )
+    unnamed = wrong(dg.Mistake(-1.0, "the conjugate", "tip"), case_first=True)
+    assert unnamed.mistake == "for q = 1: the conjugate"
+    plain = wrong(dg.Mistake(-1.0, "the conjugate", "tip"))
+    assert plain.diagnosis == plain.mistake == "the conjugate"
+    with speaking("zh"):
+        chinese = wrong(dg.Mistake(-1.0, "the conjugate", "tip", "conj"), case_first=True)
+    assert (str(chinese.diagnosis), english_of(chinese.diagnosis)) == (
+        "for q = 1：the conjugate",
+        "for q = 1: the conjugate",
+    )
 
 
 def test_fmt_size_is_one_significant_digit():

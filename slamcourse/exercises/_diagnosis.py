@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -152,6 +152,7 @@ def diagnose(
     *,
     up_to_sign: bool = False,
     conceal: bool | None = None,
+    case_first: bool = False,
 ):
     """Return if ``got`` matches ``expected``; else raise the diagnosis of the matching mistake.
 
@@ -171,6 +172,11 @@ def diagnose(
     conceal : bool, optional
         Give no number in the generic diagnosis (see :func:`mismatch`). By default true for a
         compute or predict exercise, whose answer is a value.
+    case_first : bool
+        Put the case in front of a mistake's diagnosis, ``"{where}: {diagnosis}"``, as the
+        generic diagnosis has it, so that each diagnosis of the catalogue says only what is
+        wrong. Without it a diagnosis is shown as it is (one that names the case itself, or
+        needs none).
 
     Raises
     ------
@@ -186,6 +192,9 @@ def diagnose(
         m_tol = tol if mistake.tol is None else mistake.tol
         value = np.asarray(mistake.value, dtype=float)
         if any(close(got, s * value, m_tol) for s in signs):
+            if case_first:
+                diagnosis = say("{where}: {diagnosis}", where=where, diagnosis=mistake.diagnosis)
+                mistake = replace(mistake, diagnosis=diagnosis)
             raise NotYetRight(mistake.diagnosis, mistake.hint, mistake.label)
     if up_to_sign and np.vdot(np.asarray(got, dtype=float).ravel(), expected.ravel()) < 0:
         expected = -expected

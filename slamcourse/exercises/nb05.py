@@ -101,51 +101,44 @@ def _check_quat_product(f):
             Mistake(
                 _swapped_product(qa, qb),
                 say(
-                    "{where}: you returned q_b q_a: the cross term has the wrong sign (v_b x "
+                    "you returned q_b q_a: the cross term has the wrong sign (v_b x "
                     "v_a instead of v_a x v_b), which is the product in the "
-                    "other order",
-                    where=where,
+                    "other order"
                 ),
                 say("the product does not commute: q_a q_b - q_b q_a = [0, 2 v_a x v_b]"),
             ),
             Mistake(
                 _slide_k_product(qa, qb),
                 say(
-                    "{where}: only the k component is wrong: it is the slide's misprint s_a "
+                    "only the k component is wrong: it is the slide's misprint s_a "
                     "z_b + x_a y_b - y_b x_a + z_a s_b (erratum E2), in which "
-                    "x_a y_b cancels",
-                    where=where,
+                    "x_a y_b cancels"
                 ),
                 say("the k component is s_a z_b + x_a y_b - y_a x_b + z_a s_b"),
             ),
             Mistake(
                 _plus_dot_product(qa, qb),
-                say(
-                    "{where}: the scalar part has + v_a.v_b: it is s_a s_b - v_a.v_b (i^2 = -1)",
-                    where=where,
-                ),
+                say("the scalar part has + v_a.v_b: it is s_a s_b - v_a.v_b (i^2 = -1)"),
                 say("i i = j j = k k = -1 give the minus sign"),
             ),
             Mistake(
                 _no_cross_product(qa, qb),
                 say(
-                    "{where}: the cross term v_a x v_b is missing: your product commutes, the "
-                    "Hamilton product does not",
-                    where=where,
+                    "the cross term v_a x v_b is missing: your product commutes, the "
+                    "Hamilton product does not"
                 ),
                 say("the vector part has a cross term, v_a x v_b"),
             ),
             Mistake(
                 _scalar_last_product(qa, qb),
                 say(
-                    "{where}: you read the quaternions as [x, y, z, w] (scalar last): "
-                    "slamcourse stores [w, x, y, z]",
-                    where=where,
+                    "you read the quaternions as [x, y, z, w] (scalar last): "
+                    "slamcourse stores [w, x, y, z]"
                 ),
                 say("the scalar part comes first"),
             ),
         ]
-        diagnose(got, sc.quat_multiply(qa, qb), mistakes, where)
+        diagnose(got, sc.quat_multiply(qa, qb), mistakes, where, case_first=True)
 
 
 # --- 05.2: the matrices q^+ and q^⊕ -----------------------------------------------------------
@@ -213,37 +206,34 @@ def _check_quat_matrices(f):
             Mistake(
                 expected[::-1],
                 say(
-                    "{where}: the two matrices are swapped: q^+ multiplies from the left (q p "
-                    "= q^+ p), q^⊕ from the right (p q = q^⊕ p)",
-                    where=where,
+                    "the two matrices are swapped: q^+ multiplies from the left (q p "
+                    "= q^+ p), q^⊕ from the right (p q = q^⊕ p)"
                 ),
                 say("q^+ has s I + hat(v), q^⊕ has s I - hat(v)"),
             ),
             Mistake(
                 expected.transpose(0, 2, 1),
                 say(
-                    "{where}: you returned the transposes: [[s, v^T], [-v, ...]] are the "
-                    "matrices of the conjugate q*",
-                    where=where,
+                    "you returned the transposes: [[s, v^T], [-v, ...]] are the "
+                    "matrices of the conjugate q*"
                 ),
                 say("the first column of q^+ is q itself: q^+ [1, 0, 0, 0] = q"),
             ),
             Mistake(
                 np.stack([expected[0], expected[0]]),
                 say(
-                    "{where}: q_oplus equals q_plus: in q^⊕ the hat term changes sign, because "
-                    "p q has the cross product v_p x v_q = -v_q x v_p",
-                    where=where,
+                    "q_oplus equals q_plus: in q^⊕ the hat term changes sign, because "
+                    "p q has the cross product v_p x v_q = -v_q x v_p"
                 ),
                 say("q^⊕ = [[s, -v^T], [v, s I - hat(v)]]"),
             ),
             Mistake(
                 np.stack([expected[1], expected[1]]),
-                say("{where}: q_plus equals q_oplus: in q^+ the hat term is + hat(v)", where=where),
+                say("q_plus equals q_oplus: in q^+ the hat term is + hat(v)"),
                 say("q^+ = [[s, -v^T], [v, s I + hat(v)]]"),
             ),
         ]
-        diagnose(got, expected, mistakes, where)
+        diagnose(got, expected, mistakes, where, case_first=True)
 
 
 # --- 05.3: rotate a point via axis-angle -> quaternion ----------------------------------------
@@ -316,9 +306,8 @@ def _check_rotate_point(f):
             Mistake(
                 _rotated(axis, 2 * angle, p),
                 say(
-                    "{where}: your point turned by twice the angle: q = [cos θ, n sin θ] "
-                    "instead of the half angle",
-                    where=where,
+                    "your point turned by twice the angle: q = [cos θ, n sin θ] "
+                    "instead of the half angle"
                 ),
                 say(
                     "q = [cos(θ/2), n sin(θ/2)]: q appears twice in q p q^-1, and the turn of "
@@ -327,37 +316,32 @@ def _check_rotate_point(f):
             ),
             Mistake(
                 _rotated(axis, -angle, p),
-                say("{where}: your point turned the other way: you computed q^-1 p q", where=where),
+                say("your point turned the other way: you computed q^-1 p q"),
                 say("p' = q p q^-1"),
             ),
             Mistake(
                 not_unit[0],
                 say(
-                    "{where}: the axis was not normalised: q = [cos θ/2, axis sin θ/2] is then "
-                    "not a rotation by θ",
-                    where=where,
+                    "the axis was not normalised: q = [cos θ/2, axis sin θ/2] is then "
+                    "not a rotation by θ"
                 ),
                 say("divide the axis by its norm first"),
             ),
             Mistake(
                 not_unit[1],
                 say(
-                    "{where}: the axis was not normalised, so q is not a unit quaternion and "
-                    "q* is not its inverse",
-                    where=where,
+                    "the axis was not normalised, so q is not a unit quaternion and "
+                    "q* is not its inverse"
                 ),
                 say("divide the axis by its norm first"),
             ),
             Mistake(
                 _rotated(axis, np.deg2rad(angle), p),
-                say(
-                    "{where}: you converted the angle from degrees: it is already in radians",
-                    where=where,
-                ),
+                say("you converted the angle from degrees: it is already in radians"),
                 say("use the angle as it is"),
             ),
         ]
-        diagnose(got, _rotated(axis, angle, p), mistakes, where)
+        diagnose(got, _rotated(axis, angle, p), mistakes, where, case_first=True)
 
 
 # --- 05.4: Shepperd's matrix -> quaternion ------------------------------------------------------
@@ -426,17 +410,16 @@ def _shepperd_sweep_cases():
 SHEPPERD_TOL = 1e-13
 
 
-def _shepperd_mistakes(R, q, got, where):
+def _shepperd_mistakes(R, q, got):
     off = min(np.abs(got - q).max(), np.abs(got + q).max())
     return [
         Mistake(
             _textbook_quat(R),
             say(
-                "{where}: your quaternion is {off:.1e} off (12 digits need 1e-12): you used "
+                "your quaternion is {off:.1e} off (12 digits need 1e-12): you used "
                 "the trace branch, q0 = sqrt(tr R + 1) / 2, where q0 is not the largest "
                 "component: a cancellation near θ = pi, and the vector part divides by that "
                 "small q0",
-                where=where,
                 off=off,
             ),
             say("compute all four 4 q_i^2 from the diagonal and start from the largest"),
@@ -446,16 +429,15 @@ def _shepperd_mistakes(R, q, got, where):
         Mistake(
             sc.quat_conjugate(q),
             say(
-                "{where}: you returned the conjugate q*, the quaternion of R^T: the signs of "
-                "the off-diagonal differences are swapped",
-                where=where,
+                "you returned the conjugate q*, the quaternion of R^T: the signs of "
+                "the off-diagonal differences are swapped"
             ),
             say("4 q0 q1 = R32 - R23 (1-based), not R23 - R32"),
             "conjugate",
         ),
         Mistake(
             np.roll(q, -1),
-            say("{where}: you returned [x, y, z, w]: slamcourse stores [w, x, y, z]", where=where),
+            say("you returned [x, y, z, w]: slamcourse stores [w, x, y, z]"),
             say("put q0 (the scalar) first"),
             "scalar last",
         ),
@@ -494,10 +476,11 @@ def _check_shepperd(f):
             diagnose(
                 got,
                 q,
-                _shepperd_mistakes(R, q, got, where),
+                _shepperd_mistakes(R, q, got),
                 where,
                 tol=SHEPPERD_TOL,
                 up_to_sign=True,
+                case_first=True,
             )
         else:
             raise NotYetRight(
@@ -580,7 +563,7 @@ def _slerp_sweep_cases():
 SLERP_TOL = 1e-13
 
 
-def _nlerp_mistake(q0, q1, t, where):
+def _nlerp_mistake(q0, q1, t):
     """nlerp: everywhere (a mistake of method), or where the switch to it is too wide."""
     d = abs(float(np.dot(q0, q1)))
     if d > 0.999:
@@ -588,10 +571,9 @@ def _nlerp_mistake(q0, q1, t, where):
         return Mistake(
             _nlerp(q0, q1, t),
             say(
-                "{where}: you switched to the linear formula at q0 . q1 = 1 - "
+                "you switched to the linear formula at q0 . q1 = 1 - "
                 "{gap:.0e}: there nlerp is {off:.1e} off the arc (12 digits need "
                 "1e-12), so the switch is too wide",
-                where=where,
                 gap=1 - d,
                 off=off,
             ),
@@ -604,9 +586,8 @@ def _nlerp_mistake(q0, q1, t, where):
     return Mistake(
         _nlerp(q0, q1, t),
         say(
-            "{where}: you interpolated linearly and normalised (nlerp): the path is "
-            "right, but the speed is not constant",
-            where=where,
+            "you interpolated linearly and normalised (nlerp): the path is "
+            "right, but the speed is not constant"
         ),
         say("use the sine weights; the linear formula only for nearly parallel q0, q1"),
         "nlerp",
@@ -660,23 +641,22 @@ def _check_slerp(f):
             Mistake(
                 _no_flip_slerp(q0, q1, t),
                 say(
-                    "{where}: your slerp takes the long way round: q0 . q1 < 0 means q1 is "
+                    "your slerp takes the long way round: q0 . q1 < 0 means q1 is "
                     "more than a half turn away on the sphere, and -q1 (the same rotation) is "
-                    "nearer",
-                    where=where,
+                    "nearer"
                 ),
                 say("when q0 . q1 < 0, -q1 (the same rotation) is the nearer end"),
                 "no sign flip",
             ),
             Mistake(
                 sc.quat_slerp(q0, q1, 1 - t),
-                say("{where}: t runs the wrong way: your slerp is at q1 for t = 0", where=where),
+                say("t runs the wrong way: your slerp is at q1 for t = 0"),
                 say("q0 gets the weight sin((1 - t) Ω)"),
                 "t reversed",
             ),
-            _nlerp_mistake(q0, q1, t, where),
+            _nlerp_mistake(q0, q1, t),
         ]
-        diagnose(got, expected, mistakes, where, tol=SLERP_TOL, up_to_sign=True)
+        diagnose(got, expected, mistakes, where, tol=SLERP_TOL, up_to_sign=True, case_first=True)
 
 
 # --- 05.6: which quaternions survive the storage-order trap -------------------------------------
@@ -856,16 +836,15 @@ def _check_small_update(f):
         mistakes = [
             Mistake(
                 _small_update(q, delta, half=1.0),
-                say("{where}: you used [1, δ]: that turns by about twice δ", where=where),
+                say("you used [1, δ]: that turns by about twice δ"),
                 say("the vector part of a quaternion is sin(θ/2) n ≈ δ/2"),
                 "full delta",
             ),
             Mistake(
                 _small_update(q, delta, left=True),
                 say(
-                    "{where}: you multiplied on the left, [1, δ/2] q: that turns about the "
-                    "world axes; a body-frame update goes on the right",
-                    where=where,
+                    "you multiplied on the left, [1, δ/2] q: that turns about the "
+                    "world axes; a body-frame update goes on the right"
                 ),
                 say("q_new = q [1, δ/2]"),
                 "left multiplied",
@@ -873,9 +852,8 @@ def _check_small_update(f):
             Mistake(
                 _small_update(q, delta, normalise=False),
                 say(
-                    "{where}: your quaternion is not a unit one: |[1, δ/2]| = sqrt(1 + |δ|²/4) "
-                    "> 1, and the norm grows with every update",
-                    where=where,
+                    "your quaternion is not a unit one: |[1, δ/2]| = sqrt(1 + |δ|²/4) "
+                    "> 1, and the norm grows with every update"
                 ),
                 say("divide the product by its norm"),
                 "not normalised",
@@ -883,16 +861,15 @@ def _check_small_update(f):
             Mistake(
                 exact,
                 say(
-                    "{where}: you returned the exact update q exp(δ/2): right as a rotation, "
+                    "you returned the exact update q exp(δ/2): right as a rotation, "
                     "but the exercise is the first-order form, which needs no "
-                    "sin and cos",
-                    where=where,
+                    "sin and cos"
                 ),
                 say("dq = [1, δ/2], then normalise"),
                 "exact exponential",
             ),
         ]
-        diagnose(got, _small_update(q, delta), mistakes, where, tol=1e-13)
+        diagnose(got, _small_update(q, delta), mistakes, where, tol=1e-13, case_first=True)
 
 
 # --- 05.8: the small update of a rotation matrix ------------------------------------------------
@@ -946,39 +923,35 @@ def _matrix_update_cases():
 MATRIX_UPDATE_TOL = 1e-13
 
 
-def _matrix_update_mistakes(R, delta, where):
+def _matrix_update_mistakes(R, delta):
     size = np.linalg.norm(delta)
     updates = _matrix_updates(R, delta)
     small = size <= 1e-2
     first = (
         say(
-            "{where}: your result is R (I + δ^), the first-order update, off by about "
+            "your result is R (I + δ^), the first-order update, off by about "
             "|δ|²/2 = {err:.1e}: a small-angle branch used at this size is too wide for 12 "
             "digits",
-            where=where,
             err=size**2 / 2,
         )
         if small
         else say(
-            "{where}: your result is R (I + δ^), the first-order update, off by about "
+            "your result is R (I + δ^), the first-order update, off by about "
             "|δ|²/2 = {err:.1e}: I + δ^ is no rotation: (I + δ^)^T (I + δ^) = I - (δ^)²",
-            where=where,
             err=size**2 / 2,
         )
     )
     second = (
         say(
-            "{where}: your result is R (I + δ^ + (δ^)²/2), the second-order series, off "
+            "your result is R (I + δ^ + (δ^)²/2), the second-order series, off "
             "by about |δ|³/6 = {err:.1e}: a small-angle branch used at this size is too "
             "wide for 12 digits",
-            where=where,
             err=size**3 / 6,
         )
         if small
         else say(
-            "{where}: your result is R (I + δ^ + (δ^)²/2), the second-order series, off "
+            "your result is R (I + δ^ + (δ^)²/2), the second-order series, off "
             "by about |δ|³/6 = {err:.1e}: the series needs all its terms",
-            where=where,
             err=size**3 / 6,
         )
     )
@@ -986,9 +959,8 @@ def _matrix_update_mistakes(R, delta, where):
         Mistake(
             updates["additive"],
             say(
-                "{where}: you returned R + δ^: rotations do not add, and R + δ^ is no "
-                "rotation (nor is it the first-order update, which is R (I + δ^))",
-                where=where,
+                "you returned R + δ^: rotations do not add, and R + δ^ is no "
+                "rotation (nor is it the first-order update, which is R (I + δ^))"
             ),
             say("the update multiplies R by the rotation of δ"),
             "additive",
@@ -1007,9 +979,8 @@ def _matrix_update_mistakes(R, delta, where):
         Mistake(
             updates["first order projected"],
             say(
-                "{where}: your result is R (I + δ^) projected back onto SO(3): a rotation, "
+                "your result is R (I + δ^) projected back onto SO(3): a rotation, "
                 "but by arctan|δ| instead of |δ|, about |δ|³/3 = {err:.1e} too little",
-                where=where,
                 err=size**3 / 3,
             ),
             say("the rotation by δ itself is exp(δ^)"),
@@ -1024,9 +995,8 @@ def _matrix_update_mistakes(R, delta, where):
         Mistake(
             updates["left"],
             say(
-                "{where}: you multiplied on the left, exp(δ^) R: that turns about the world "
-                "axes; a body-frame update goes on the right",
-                where=where,
+                "you multiplied on the left, exp(δ^) R: that turns about the world "
+                "axes; a body-frame update goes on the right"
             ),
             say("R_new = R exp(δ^)"),
             "left multiplied",
@@ -1034,9 +1004,8 @@ def _matrix_update_mistakes(R, delta, where):
         Mistake(
             updates["left first order"],
             say(
-                "{where}: you multiplied (I + δ^) on the left: the first-order update about "
-                "the world axes; the body-frame one is on the right, and exact",
-                where=where,
+                "you multiplied (I + δ^) on the left: the first-order update about "
+                "the world axes; the body-frame one is on the right, and exact"
             ),
             say("R_new = R exp(δ^)"),
             "left first order",
@@ -1044,30 +1013,22 @@ def _matrix_update_mistakes(R, delta, where):
         Mistake(
             updates["left first order projected"],
             say(
-                "{where}: you multiplied (I + δ^) on the left and projected back onto SO(3): "
+                "you multiplied (I + δ^) on the left and projected back onto SO(3): "
                 "that turns about the world axes, and by arctan|δ| instead of "
-                "|δ|",
-                where=where,
+                "|δ|"
             ),
             say("R_new = R exp(δ^)"),
             "left first order projected",
         ),
         Mistake(
             updates["inverse step"],
-            say(
-                "{where}: your step turns the other way: R exp(-δ^) (the transpose of the step)",
-                where=where,
-            ),
+            say("your step turns the other way: R exp(-δ^) (the transpose of the step)"),
             say("the sin θ term of Rodrigues is + sin θ n^"),
             "inverse step",
         ),
         Mistake(
             updates["axis not normalised"],
-            say(
-                "{where}: you put δ into Rodrigues' formula where the unit axis n = δ / |δ| "
-                "belongs",
-                where=where,
-            ),
+            say("you put δ into Rodrigues' formula where the unit axis n = δ / |δ| belongs"),
             say("Rodrigues' formula takes the unit axis and the angle apart"),
             "axis not normalised",
         ),
@@ -1115,5 +1076,10 @@ def _check_update_rotation(f):
         got = as_result_array(got, (3, 3), say("update_rotation(R, delta) {where}", where=where))
         expected = R @ sc.rotvec_to_matrix(delta)
         diagnose(
-            got, expected, _matrix_update_mistakes(R, delta, where), where, tol=MATRIX_UPDATE_TOL
+            got,
+            expected,
+            _matrix_update_mistakes(R, delta),
+            where,
+            tol=MATRIX_UPDATE_TOL,
+            case_first=True,
         )

@@ -221,34 +221,29 @@ def _check_make_transforms(fn):
             Mistake(
                 _transforms(R, t, corner=0.0),
                 say(
-                    "{where}: the bottom-right entry is 0: a homogeneous transform has [0, 0, "
-                    "0, 1] as its last row, or points lose their 1",
-                    where=where,
+                    "the bottom-right entry is 0: a homogeneous transform has [0, 0, "
+                    "0, 1] as its last row, or points lose their 1"
                 ),
                 say("the last row of a homogeneous transform is [0, 0, 0, 1]"),
                 "no homogeneous 1",
             ),
             Mistake(
                 _transforms(R, t, translation_row=True),
-                say(
-                    "{where}: t is in the bottom row: it is the last column, T p = R p + t",
-                    where=where,
-                ),
+                say("t is in the bottom row: it is the last column, T p = R p + t"),
                 say("the translation is the last column of the first three rows"),
                 "t in the bottom row",
             ),
             Mistake(
                 _transforms(R, t, rotation_block=np.swapaxes(R, -1, -2)),
                 say(
-                    "{where}: the rotation blocks are transposed: R.T of a batch swaps the "
-                    "batch axis too, and the block wants R itself",
-                    where=where,
+                    "the rotation blocks are transposed: R.T of a batch swaps the "
+                    "batch axis too, and the block wants R itself"
                 ),
                 say("the rotation block of each transform is R_i itself"),
                 "R transposed",
             ),
         ]
-        diagnose(got, sc.make_transform(R, t), mistakes, where)
+        diagnose(got, sc.make_transform(R, t), mistakes, where, case_first=True)
     _require_no_loop(fn, "make_transforms")
 
 
