@@ -927,33 +927,17 @@ def _matrix_update_mistakes(R, delta):
     size = np.linalg.norm(delta)
     updates = _matrix_updates(R, delta)
     small = size <= 1e-2
-    first = (
-        say(
-            "your result is R (I + δ^), the first-order update, off by about "
-            "|δ|²/2 = {err:.1e}: a small-angle branch used at this size is too wide for 12 "
-            "digits",
-            err=size**2 / 2,
-        )
-        if small
-        else say(
-            "your result is R (I + δ^), the first-order update, off by about "
-            "|δ|²/2 = {err:.1e}: I + δ^ is no rotation: (I + δ^)^T (I + δ^) = I - (δ^)²",
-            err=size**2 / 2,
-        )
+    too_wide = say("a small-angle branch used at this size is too wide for 12 digits")
+    first = say(
+        "your result is R (I + δ^), the first-order update, off by about |δ|²/2 = {err:.1e}: {why}",
+        err=size**2 / 2,
+        why=too_wide if small else say("I + δ^ is no rotation: (I + δ^)^T (I + δ^) = I - (δ^)²"),
     )
-    second = (
-        say(
-            "your result is R (I + δ^ + (δ^)²/2), the second-order series, off "
-            "by about |δ|³/6 = {err:.1e}: a small-angle branch used at this size is too "
-            "wide for 12 digits",
-            err=size**3 / 6,
-        )
-        if small
-        else say(
-            "your result is R (I + δ^ + (δ^)²/2), the second-order series, off "
-            "by about |δ|³/6 = {err:.1e}: the series needs all its terms",
-            err=size**3 / 6,
-        )
+    second = say(
+        "your result is R (I + δ^ + (δ^)²/2), the second-order series, off by about |δ|³/6 = "
+        "{err:.1e}: {why}",
+        err=size**3 / 6,
+        why=too_wide if small else say("the series needs all its terms"),
     )
     return [
         Mistake(
