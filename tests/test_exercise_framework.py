@@ -476,6 +476,15 @@ def test_up_to_sign_accepts_minus_the_answer_and_mistakes_of_either_sign():
         dg.diagnose(-q, q, [], "for q")
 
 
+def test_parts_of_takes_a_tuple_apart_or_says_the_checks_diagnosis():
+    assert fw.parts_of(["a", "d"], 2, "two letters", "tip", each=str) == ("a", "d")
+    assert fw.parts_of((1, None), 2, "a pair", "tip") == (1, None)
+    for wrong in ("ad", ("a",), ("a", "b", "c"), ("a", 4), {"a": 1, "b": 2}):
+        with pytest.raises(fw.NotYetRight) as raised:
+            fw.parts_of(wrong, 2, "two letters", "tip", each=str)
+        assert (raised.value.diagnosis, raised.value.hint) == ("two letters", "tip")
+
+
 def test_case_first_puts_the_case_in_front_of_a_mistakes_diagnosis_in_every_language():
     """``case_first`` shows "{where}: {diagnosis}" (in Chinese with a full-width colon); the tip
     and the name are the mistake's, and an unnamed mistake is named by the line it shows."""

@@ -248,13 +248,20 @@ def require_attempt(answer, *, parts: bool = False) -> None:
         raise NotAttempted
 
 
-def parts_of(value, count: int, diagnosis: str, tip: str) -> tuple:
+def parts_of(
+    value, count: int, diagnosis: str, tip: str, *, each: type | tuple[type, ...] = object
+) -> tuple:
     """The ``count`` parts of an answer (or a result) handed over as a tuple or list.
 
-    Anything else, or another number of parts, is :class:`NotYetRight` with ``diagnosis`` and
-    ``tip`` (what the check says of it, made before it is known to be needed).
+    Anything else, another number of parts, or a part that is no instance of ``each`` (``str``
+    for letters) is :class:`NotYetRight` with ``diagnosis`` and ``tip`` (what the check says
+    of it, made before it is known to be needed).
     """
-    if not (isinstance(value, tuple | list) and len(value) == count):
+    if not (
+        isinstance(value, tuple | list)
+        and len(value) == count
+        and all(isinstance(part, each) for part in value)
+    ):
         raise NotYetRight(diagnosis, tip)
     return tuple(value)
 

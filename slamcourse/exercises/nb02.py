@@ -81,15 +81,16 @@ EULER_NAMES = (("yaw", "pitch", "roll"), ("alpha", "beta", "gamma"))
 
 def _three_parts(result, symbols):
     """The student's ``(R, gram, det)`` as sympy matrices in ``symbols``."""
-    if not isinstance(result, tuple | list) or len(result) != 3:
-        raise NotYetRight(
-            say("return three things: (R, gram, det)"),
-            say("a tuple of the matrix, R^T R and det R"),
-        )
+    parts = parts_of(
+        result,
+        3,
+        say("return three things: (R, gram, det)"),
+        say("a tuple of the matrix, R^T R and det R"),
+    )
     names = ", ".join(s.name for s in symbols)
     return [
         sympy_answer(part, symbols, say("{what} for the angles {names}", what=what, names=names))
-        for part, what in zip(result, ("R", "gram", "det"), strict=True)
+        for part, what in zip(parts, ("R", "gram", "det"), strict=True)
     ]
 
 

@@ -309,16 +309,14 @@ EIGEN_CASES = (
 
 def _split_axis_angle(result, where):
     """The student's ``(axis, angle)``, with complex axes and wrong shapes diagnosed."""
-    if not (isinstance(result, tuple | list) and len(result) == 2):
-        raise NotYetRight(
-            say(
-                "{where}: expected a pair (axis, angle), got {result}",
-                where=where,
-                result=fmt(result),
-            ),
-            say("return axis, angle"),
-        )
-    axis, angle = result
+    axis, angle = parts_of(
+        result,
+        2,
+        say(
+            "{where}: expected a pair (axis, angle), got {result}", where=where, result=fmt(result)
+        ),
+        say("return axis, angle"),
+    )
     if np.iscomplexobj(np.asarray(axis)) or np.iscomplexobj(np.asarray(angle)):
         raise NotYetRight(
             say(
@@ -479,16 +477,16 @@ def _predict_diagnoses():
 )
 def _check_prediction(answer):
     require_attempt(answer, parts=True)
-    if not (
-        isinstance(answer, tuple | list)
-        and len(answer) == 2
-        and all(isinstance(a, str) for a in answer)
+    letters = parts_of(
+        answer,
+        2,
+        say("expected two letters, e.g. ('a', 'd'), got {answer}", answer=fmt(answer)),
+        say("prediction = ('x', 'y') with x, y among a, b, c, d"),
+        each=str,
+    )
+    for given, right, diagnoses in zip(
+        letters, _PREDICT_ANSWERS, _predict_diagnoses(), strict=True
     ):
-        raise NotYetRight(
-            say("expected two letters, e.g. ('a', 'd'), got {answer}", answer=fmt(answer)),
-            say("prediction = ('x', 'y') with x, y among a, b, c, d"),
-        )
-    for given, right, diagnoses in zip(answer, _PREDICT_ANSWERS, _predict_diagnoses(), strict=True):
         letter = given.strip().lower()
         if letter == right:
             continue

@@ -34,6 +34,7 @@ from ._framework import (
     call,
     exercise,
     fmt,
+    parts_of,
     require_attempt,
     require_no_loop,
 )
@@ -96,19 +97,15 @@ def view_why(number: int):
 )
 def _check_views(answer):
     require_attempt(answer, parts=True)
-    if not (
-        isinstance(answer, tuple | list)
-        and len(answer) == len(VIEW_STATEMENTS)
-        and all(isinstance(a, bool | np.bool_) for a in answer)
-    ):
-        raise NotYetRight(
-            say(
-                "expected four booleans, e.g. (True, True, False, True), got {got}", got=fmt(answer)
-            ),
-            say("changes_A = (True, False, ...), one per statement"),
-        )
+    predictions = parts_of(
+        answer,
+        len(VIEW_STATEMENTS),
+        say("expected four booleans, e.g. (True, True, False, True), got {got}", got=fmt(answer)),
+        say("changes_A = (True, False, ...), one per statement"),
+        each=(bool, np.bool_),
+    )
     expected = tuple(changes for _, changes in VIEW_STATEMENTS)
-    given = tuple(bool(a) for a in answer)
+    given = tuple(bool(a) for a in predictions)
     if given == expected:
         return
     if not any(given):
