@@ -12,15 +12,33 @@ A *unit* is what a translator translates, identified by its ``msgctxt``: the cel
 ``:k`` (k = 1, 2, ...) when the cell has several units.
 
 - Markdown cell: each paragraph (lines up to a blank line; a list or a table is one paragraph).
-  Fenced code, display maths (``$$ ... $$`` alone), solution markers and text with no word in it
-  are not units: they are copied from the English.
+  Fenced code, display maths (``$$ ... $$`` alone, unless a ``\\text{...}`` in it has words),
+  solution markers and text with no word in it are not units: they are copied from the English.
 - Code cell: the code is the English one. Units are its comments (the text after ``#``, found with
-  :mod:`tokenize`) and the string literals that are printed labels or figure titles and labels:
-  the literal arguments of ``print``, ``set_title``, ``set_xlabel``, ... and of the keywords
-  ``label=``/``title=``, and the phrases (literals with a space) that are items of a tuple, list
-  or dict value, where figures keep their tables of labels (found with :mod:`ast`). A string's
-  ``msgid`` is the literal as written, quotes and prefix included; its translation must be a
-  literal of the same kind with the same ``{...}`` fields, or it is refused and the English kept.
+  :mod:`tokenize`), its docstrings, and the string literals that are printed labels or figure
+  texts (found with :mod:`ast`, :func:`_label_literals`):
+
+  - the literal arguments of ``print``, ``set_title``, ``legend``, ... (:data:`LABEL_CALLS`), the
+    values of the keywords ``label=``, ``title=``, ``header=``, ... (:data:`LABEL_KEYWORDS`)
+    in any call, and the arguments that the course's own figure and table functions
+    (:data:`VIZ_MODULES`: ``plot_signal_panels(x, panels, xlabel, ylabels)``,
+    ``table(header, rows)``, ...) take in a parameter of such a name, read from their
+    signatures; a list or tuple there is a list of labels, each item one (``["value",
+    "degrees"]``), and both branches of ``a if c else b`` are;
+  - the *phrases* (literals with a space) that are items of a tuple or a list, or keys or values
+    of a dict: the tables of labels a figure or a printout loops over. In such a table, a column
+    in which a phrase stands is a column of labels, its one-word items too: the keys of a dict
+    with a phrase as a key (``{"slerp": ..., "Euler angles interpolated": ...}``), its values if
+    one value is a phrase, and the items at one position of a list of tuples (also of lists of
+    tuples nested at one position, as ``plot_signal_panels``'s panels and their lines are);
+  - an f-string with a space outside its ``{...}`` fields (``f"below {high:.0e}"``: a text made
+    for a reader), and the other branch of a conditional expression whose one branch is a unit.
+
+  What the code looks up or compares is not offered unless it stands in such a place: a
+  one-word key of a dict without phrases (``g["quat"]``), a colour, a format, a ``split``
+  pattern. A string's ``msgid`` is the literal as written, quotes and prefix included; its
+  translation must be a literal of the same kind with the same ``{...}`` fields, or it is
+  refused and the English kept.
 
 A unit whose entry is missing, untranslated or ``fuzzy`` stays English in the output, and
 :func:`catalogue_status` names it. :func:`update_catalogue` refreshes a catalogue from the
@@ -34,6 +52,7 @@ from __future__ import annotations
 import ast
 import copy
 import difflib
+import functools
 import io
 import re
 import tokenize
@@ -50,6 +69,7 @@ WRAP = 100
 #: Calls whose literal arguments are printed labels or figure texts.
 LABEL_CALLS = {
     "print",
+    "legend",
     "set_title",
     "set_xlabel",
     "set_ylabel",
@@ -63,13 +83,18 @@ LABEL_CALLS = {
     "text2D",
     "annotate",
 }
-#: Keyword arguments whose literal values are figure texts.
-LABEL_KEYWORDS = {"label", "title", "xlabel", "ylabel", "zlabel"}
+#: Parameters whose literal values are figure texts or printed labels: as keywords of any call,
+#: and by position in the calls of the functions of :data:`VIZ_MODULES` that have them.
+LABEL_KEYWORDS = {"label", "labels", "title", "xlabel", "ylabel", "ylabels", "zlabel", "header"}
+#: The course's own figure and table modules, whose functions' label parameters are read from
+#: their signatures (:func:`_viz_label_positions`).
+VIZ_MODULES = ("slamcourse.viz.plot", "slamcourse.viz.table", "slamcourse.viz.gimbal")
 #: Comments that are instructions to tools, never prose.
 _TOOL_COMMENT = re.compile(r"#+\s*(noqa|type:|fmt:|pragma|BEGIN SOLUTION|END SOLUTION)")
 _WORD = re.compile(r"[^\W\d_]{2,}")  # two letters in a row: the text has a word to translate
 _FENCE = re.compile(r"^\s*(```|~~~)")
 _MARKER = re.compile(r"^\s*### (BEGIN|END) SOLUTION\s*$")
+_MATHS_TEXT = re.compile(r"\\text\{[^}]*[^\W\d_]{2,}")  # \text{...} with a word in display maths
 
 
 # --- units: what a translator translates ----------------------------------------------------
@@ -95,7 +120,7 @@ def _markdown_units(source: str) -> list[Unit]:
 
     def close() -> None:
         text = "".join(block).rstrip("\n")
-        is_maths = text.startswith("$$") and text.endswith("$$")
+        is_maths = text.startswith("$$") and text.endswith("$$") and not _MATHS_TEXT.search(text)
         if block and not fence_block and not is_maths and _WORD.search(text):
             units.append(Unit(block_start, block_start + len(text), text, "markdown"))
         block.clear()
@@ -137,28 +162,113 @@ def _char_offset(source_lines: list[str], starts: list[int], line: int, byte_col
     return starts[line] + len(text)
 
 
+@functools.cache
+def _viz_label_positions() -> dict[str, dict[int, str]]:
+    """The label parameters of the functions of :data:`VIZ_MODULES`, by position: function name
+    -> {index of the positional argument: parameter name} (``table`` -> ``{0: "header"}``)."""
+    import importlib
+    import inspect
+
+    out: dict[str, dict[int, str]] = {}
+    for module in map(importlib.import_module, VIZ_MODULES):
+        for name, function in vars(module).items():
+            if name.startswith("_") or not inspect.isfunction(function):
+                continue
+            if function.__module__ != module.__name__:
+                continue
+            positional = [
+                p.name
+                for p in inspect.signature(function).parameters.values()
+                if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)
+            ]
+            labels = {i: p for i, p in enumerate(positional) if p in LABEL_KEYWORDS}
+            if labels:
+                out[name] = labels
+    return out
+
+
+def _label_values(node: ast.expr) -> list[ast.expr]:
+    """The string literals that a label argument ``node`` gives: itself, the items of a list or
+    tuple of labels, the branches of a conditional expression."""
+    if _is_string(node):
+        return [node]
+    if isinstance(node, (ast.List, ast.Tuple)):
+        return [v for item in node.elts for v in _label_values(item)]
+    if isinstance(node, ast.IfExp):
+        return _label_values(node.body) + _label_values(node.orelse)
+    return []
+
+
+def _is_phrase(node: ast.AST | None) -> bool:
+    """A string literal with a space between its words (outside its fields)."""
+    return node is not None and _is_string(node) and " " in _literal_words(node).strip()
+
+
+def _rows(node: ast.AST) -> list[ast.Tuple]:
+    """The rows of a table literal: the items of a list or tuple that are all tuples."""
+    if isinstance(node, (ast.List, ast.Tuple)) and node.elts:
+        if all(isinstance(e, ast.Tuple) for e in node.elts):
+            return list(node.elts)  # type: ignore[arg-type]
+    return []
+
+
+def _columns(rows: list[ast.Tuple]) -> list[list[ast.expr]]:
+    """The columns of a table's rows; a column of tables (a list of tuples in each row) is the
+    columns of their rows together: one table split over the rows of another."""
+    out = []
+    for j in range(max(len(row.elts) for row in rows)):
+        column = [row.elts[j] for row in rows if j < len(row.elts)]
+        inner = [_rows(item) for item in column]
+        if all(inner):
+            out += _columns([row for table in inner for row in table])
+        else:
+            out.append(column)
+    return out
+
+
 def _label_literals(tree: ast.AST) -> list[ast.expr]:
-    """The string literals of a parsed cell that are printed labels or figure texts."""
-    found = []
+    """The string literals of a parsed cell that are printed labels or figure texts (the rules
+    of the module's docstring)."""
+    found: list[ast.expr] = []
+
+    def add(values) -> None:
+        found.extend(v for v in values if _is_string(v) and all(v is not f for f in found))
+
+    viz = _viz_label_positions()
     for node in ast.walk(tree):
         if not isinstance(node, ast.Call):
             continue
         func = node.func
         name = func.id if isinstance(func, ast.Name) else getattr(func, "attr", None)
-        values = list(node.args) if name in LABEL_CALLS else []
+        if name in LABEL_CALLS:
+            values = list(node.args)
+        else:
+            values = [a for i, a in enumerate(node.args) if i in viz.get(name or "", {})]
         values += [k.value for k in node.keywords if k.arg in LABEL_KEYWORDS]
-        found += [v for v in values if _is_string(v)]
-    for node in ast.walk(tree):  # phrases kept in a table of labels: ("purple", "the circle")
-        values = (
-            node.elts
-            if isinstance(node, (ast.Tuple, ast.List))
-            else (node.values if isinstance(node, ast.Dict) else [])
-        )
-        found += [
-            v
-            for v in values
-            if _is_string(v) and " " in _literal_words(v).strip() and v not in found
-        ]
+        add(v for value in values for v in _label_values(value))
+    for node in ast.walk(tree):  # tables of labels: ("purple", "the circle"), {"slerp": ...}
+        if isinstance(node, (ast.Tuple, ast.List)):
+            add(v for v in node.elts if _is_phrase(v))
+            rows = _rows(node)
+            for column in _columns(rows) if rows else []:
+                if any(map(_is_phrase, column)):
+                    add(column)
+        elif isinstance(node, ast.Dict):
+            for side in (node.keys, node.values):
+                if any(map(_is_phrase, side)):
+                    add(v for v in side if v is not None)
+        elif isinstance(node, ast.JoinedStr) and " " in _literal_words(node):
+            add([node])  # an f-string with a space and (below) a word: a text for a reader
+    for node in ast.walk(tree):  # "exact" if got == 0 else f"{got:.0e} (absolute)"
+        if isinstance(node, ast.IfExp):
+            branches = _label_values(node)
+            if any(b is f for b in branches for f in found):
+                add(branches)
+    for node in ast.walk(tree):  # docstrings, like comments
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            first = node.body[0]
+            if isinstance(first, ast.Expr) and _is_string(first.value):
+                add([first.value])
     return found
 
 
@@ -197,7 +307,8 @@ def _code_units(source: str) -> list[Unit]:
             start = _char_offset(lines, starts, node.lineno, node.col_offset)
             end = _char_offset(lines, starts, node.end_lineno, node.end_col_offset)
             units.append(Unit(start, end, source[start:end], "string"))
-    return sorted(units, key=lambda u: u.start)
+    units.sort(key=lambda u: (u.start, -u.end))
+    return [u for k, u in enumerate(units) if not any(o.end >= u.end for o in units[:k])]
 
 
 def cell_units(cell) -> list[Unit]:

@@ -17,6 +17,7 @@ import numpy as np
 
 from .._validation import as_array, check_positive
 from ..rotvec import step_angles
+from .words import translated
 
 #: Colours of a frame's x, y and z axes.
 AXIS_COLORS = ("red", "green", "blue")
@@ -436,8 +437,8 @@ def plot_orientation_paths(paths, t, colors, title=None, view_index=None):
     plot_unit_sphere(ax)
     for name, R in paths.items():
         plot_path(ax, R[:, :, 0], color=colors[name], linewidth=2.5, label=name)
-    plot_point(ax, first[0, :, 0], label="start", color="black")
-    plot_point(ax, first[-1, :, 0], label="end", color="black")
+    plot_point(ax, first[0, :, 0], label=translated("start"), color="black")
+    plot_point(ax, first[-1, :, 0], label=translated("end"), color="black")
     set_axes_equal(ax)
     tips = first[:, :, 0]
     if view_index is None:
@@ -455,8 +456,8 @@ def plot_orientation_paths(paths, t, colors, title=None, view_index=None):
     for name, speed in speeds.items():
         ax2.plot(t[1:], speed, color=colors[name], label=name, linewidth=2)
     ax2.set_xlabel("t")
-    ax2.set_ylabel(f"angle turned per step of t = {t[1] - t[0]:.2g} [degrees]")
-    ax2.set_title("angular speed")
+    ax2.set_ylabel(translated("angle turned per step of t = {:.2g} [degrees]").format(t[1] - t[0]))
+    ax2.set_title(translated("angular speed"))
     ax2.set_ylim(bottom=0)
     ax2.legend(fontsize=8)
     fig.tight_layout()

@@ -1,5 +1,6 @@
 """The views' words in the notebook's language: the labels and readouts of the gimbal view, the
-pose viewer, the calculator and their sliders.
+pose viewer, the calculator and their sliders, and the texts the figure helpers of
+:mod:`slamcourse.viz.plot` draw themselves (the labels of ``plot_orientation_paths``).
 
 Every text of a view is written in English in the code and shown through :func:`translated`,
 which looks it up in :data:`WORDS` for the current :func:`language`; the English text is the key,
@@ -52,6 +53,11 @@ WORDS: dict[str, dict[str, str]] = {
         "axis n, angle θ": "转轴 n，转角 θ",
         "Euler Z-Y-X read back from R": "由 R 读回的 Z-Y-X 欧拉角",
         "yaw {:.2f}&deg;, pitch {:.2f}&deg;, roll {:.2f}&deg;": "偏航 {:.2f}&deg;，俯仰 {:.2f}&deg;，滚转 {:.2f}&deg;",
+        # the texts that plot_orientation_paths draws itself (slamcourse.viz.plot)
+        "start": "起点",
+        "end": "终点",
+        "angle turned per step of t = {:.2g} [degrees]": "t 每步（步长 {:.2g}）转过的角度 [度]",
+        "angular speed": "角速度",
         # the calculator
         "form": "形式",
         "numbers": "数值",

@@ -38,6 +38,7 @@ ZH = {
     '"A rotation"': '"一次旋转"',
     '"x axis"': '"x 轴"',
     '"the textbook vector"': '"教科书的向量"',
+    '"slamcourse"': '"slamcourse"',
     '"rotation matrix"': '"旋转矩阵"',
 }
 
@@ -83,6 +84,7 @@ def test_units_are_paragraphs_comments_and_labels_with_cell_ids_as_contexts():
         '"A rotation"',
         '"x axis"',
         '"the textbook vector"',
+        '"slamcourse"',  # in the column of labels where a phrase stands
         '"rotation matrix"',
     ]  # phrases in label tables
     assert texts["task"] == "### Exercise 01.1 (compute): a task"  # a cell of one unit: its id
@@ -351,3 +353,103 @@ def test_every_course_notebook_translates_into_code_that_parses_and_strips_alike
     sources = {cell.id: cell.source for cell in zh.cells}
     for (_, unit), entry in zip(units, po, strict=True):  # every unit's translation is in place
         assert entry.msgstr in sources[translate._cell_of(unit.context)], unit.context
+
+
+#: A cell with a unit of every kind that :func:`translate._label_literals` finds, and the
+#: literals that the code looks up or compares, which must stay code.
+LABELS = '''
+def band(x, high):
+    """The band a rounding error lies in."""
+    inside = f"below {high:.0e}"
+    return "exact" if x == 0 else f"{x:.0e} (absolute)" if x < high else inside
+paths = {"slerp": 1, "Euler angles interpolated": 2}
+colors = {"slerp": "tab:blue", "Euler angles interpolated": "tab:red"}
+conversions = {("matrix", "rotvec"): 1}
+groups = {"random": 1, "quat": 2}
+names = {"matrix": "matrix", "rotvec": "rotation vector"}
+panels = [
+    ("a title", [(x, "R00 entry", "red"), (x, "R01 entry", "green")]),
+    ("angles", [(x, "yaw", "blue", {"linestyle": "--"}), (x, "pitch", "green")]),
+]
+fig, axs = plot_signal_panels(x, panels, "angle of the turn", ["value", "degrees"])
+table(["solver", "error"], [[groups["quat"], names[k]] for k in conversions])
+ax.plot(x, label="start" if ok else "start = {0}")
+fig.legend(handles, ["yaw ring", "pitch"])
+what, measured = text.split(", got ", 1)
+'''
+
+
+def _texts(source):
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(source, id="c")]
+    return [u.text for _, u in _units(nb)]
+
+
+def test_every_kind_of_label_is_a_unit_and_what_the_code_looks_up_is_not():
+    texts = _texts(LABELS)
+    assert texts == [
+        '"""The band a rounding error lies in."""',  # a docstring
+        'f"below {high:.0e}"',  # an f-string with a space: a text for a reader
+        '"exact"',  # the other branch of a conditional whose branch is a unit
+        'f"{x:.0e} (absolute)"',
+        '"slerp"',  # a one-word key of a dict with a phrase as a key ...
+        '"Euler angles interpolated"',
+        '"slerp"',
+        '"Euler angles interpolated"',
+        '"matrix"',  # ... the one-word values of a dict with a phrase as a value
+        '"rotation vector"',
+        '"a title"',
+        '"R00 entry"',  # the label column of the lines of every panel
+        '"R01 entry"',
+        '"angles"',  # the titles' column: one word, beside the phrase "a title"
+        '"yaw"',
+        '"pitch"',
+        '"angle of the turn"',  # plot_signal_panels(x, panels, xlabel, ylabels): by position
+        '"value"',
+        '"degrees"',
+        '"solver"',  # table(header, rows): the header, one-word titles too
+        '"error"',
+        '"start"',  # label= a if c else b: both branches
+        '"start = {0}"',
+        '"yaw ring"',  # legend(handles, labels): the list of labels
+        '"pitch"',
+    ]
+    for code in ('"tab:blue"', '"red"', '"quat"', '"random"', '", got "', '"rotvec"'):
+        assert code not in texts  # colours, lookup keys, split patterns: code
+
+
+def test_the_label_parameters_of_the_course_figures_come_from_their_signatures():
+    positions = translate._viz_label_positions()
+    assert positions["plot_signal_panels"] == {2: "xlabel", 3: "ylabels"}
+    assert positions["table"] == {0: "header"}
+    assert positions["new_3d_axes"] == {2: "title", 3: "labels"}
+    assert positions["plot_frame"] == {2: "label"}
+
+
+def test_display_maths_is_a_unit_only_with_words_in_text():
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [
+        nbformat.v4.new_markdown_cell(
+            "Words.\n\n$$R = R_z(\\psi) \\quad \\text{(the convention)}$$\n\n"
+            "$$\\mathrm{tr}\\, R = 1 + 2 \\cos\\theta$$\n\n$$x \\text{ = } y$$",
+            id="m",
+        )
+    ]
+    assert [u.text for _, u in _units(nb)] == [
+        "Words.",
+        "$$R = R_z(\\psi) \\quad \\text{(the convention)}$$",
+    ]
+
+
+def test_new_kinds_of_units_translate_into_code_that_runs_alike():
+    """The translated labels go where the English ones were; the code around them is kept."""
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(LABELS, id="c")]
+    units = _units(nb)
+    po = translate.update_catalogue(translate.new_catalogue("zh"), units)
+    for (_, unit), entry in zip(units, po, strict=True):
+        entry.msgstr = _marked(unit) if "{" not in unit.text else unit.text
+    code = translate.translated_notebook(nb, po).cells[0].source
+    assert _code_without_prose(code) == _code_without_prose(LABELS)
+    assert "{'slerp 译': \"tab:blue\", 'Euler angles interpolated 译': \"tab:red\"}" in code
+    assert 'text.split(", got ", 1)' in code and 'groups["quat"]' in code
