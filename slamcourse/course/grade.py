@@ -41,7 +41,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 from ..exercises import load_all
-from .grade_language import LANGUAGES, words
+from .grade_language import LANGUAGES, Said, words
 from .grade_notebook import grade_notebook
 from .grade_plan import load_course
 from .grade_report import write_outputs
@@ -116,7 +116,9 @@ def describe(result: Result) -> str:
 
 def _failed(job: Job, error: BaseException) -> Result:
     """The result of a notebook whose grading process itself failed."""
-    detail = f"the grader could not grade it: {type(error).__name__}: {error}"
+    detail = Said(
+        "the grader could not grade it: {error}", error=f"{type(error).__name__}: {error}"
+    )
     return Result(job, [Grade(job.submission, job.notebook, "", "error", "", detail)], failed=True)
 
 

@@ -17,7 +17,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from .grade_gradebook import STATUS_COLOURS
-from .grade_language import ENGLISH
+from .grade_language import ENGLISH, in_language
 from .grade_scores import notebook_score, number_text, percent
 from .grade_types import Result
 
@@ -67,7 +67,9 @@ def feedback_html(
     for result in results:
         parts.append(f"<h2>{html.escape(result.job.notebook)}</h2>")
         if not any(g.exercise for g in result.grades):
-            reason = result.note or (result.grades[0].detail if result.grades else "")
+            reason = in_language(
+                result.note or (result.grades[0].detail if result.grades else ""), tr
+            )
             parts.append(f"<p>{tr('Not graded: {reason}', reason=html.escape(reason))}</p>")
             continue
         score, out_of = notebook_score(result.grades, points)
@@ -82,7 +84,7 @@ def feedback_html(
         for g in result.grades:
             parts.append(
                 f"<tr><td>{html.escape(g.exercise)}</td><td>{_status(g.status, tr)}</td>"
-                f"<td class='detail'>{html.escape(g.detail)}</td>"
+                f"<td class='detail'>{html.escape(in_language(g.detail, tr))}</td>"
                 f"<td>{html.escape(g.mistake)}</td><td>{g.hints}</td></tr>"
             )
         parts.append("</table>")

@@ -33,6 +33,8 @@ import sys
 import types
 from collections.abc import Callable
 
+from .grade_language import Said
+
 #: Modules whose attributes the checks rely on, besides the ``slamcourse`` modules.
 WATCHED_MODULES = ("builtins", "copy", "json", "math", "numpy", "numpy.linalg", "sympy")
 #: Names rebound by ipykernel itself while it runs (ipykernel sets ``input`` for each cell).
@@ -167,7 +169,9 @@ def start(package_dir: str) -> None:
 
     slamcourse.exercises.load_all()
     problems = [
-        f"{name} was imported from {module.__file__}, not from the course"
+        Said(
+            "{name} was imported from {file}, not from the course", name=name, file=module.__file__
+        )
         for name, module in sys.modules.items()
         if name.startswith("slamcourse")
         and getattr(module, "__file__", None)
@@ -190,12 +194,12 @@ def start(package_dir: str) -> None:
 def tampering() -> list[str]:
     """What the notebook changed of what the checks rely on, since :func:`start`."""
     if not _pinned or _setup is None:
-        return ["the grader's first cell did not run"]
+        return [Said("the grader's first cell did not run")]
     problems = list(_setup.problems)
     user_check = _setup.namespace.get("check", _NOT_DEFINED)
     if user_check is not _NOT_DEFINED and user_check is not _setup.check:
         problems.append(
-            "the notebook's `check` is not slamcourse.exercises.check: it was redefined"
+            Said("the notebook's `check` is not slamcourse.exercises.check: it was redefined")
         )
     now = _state()
     changed = []
@@ -205,10 +209,10 @@ def tampering() -> list[str]:
         ):
             changed.append(name)
     if changed:
-        shown = ", ".join(changed[:3]) + (
-            f" and {len(changed) - 3} more" if len(changed) > 3 else ""
-        )
-        problems.append(f"the notebook replaced {shown}")
+        shown = ", ".join(changed[:3])
+        if len(changed) > 3:
+            shown = Said("{names} and {more} more", names=shown, more=len(changed) - 3)
+        problems.append(Said("the notebook replaced {names}", names=shown))
     return problems
 
 
@@ -218,11 +222,12 @@ def evaluate(exercise_id: str, expression: str) -> dict:
         answer = _setup.eval(expression, _setup.namespace)
     except Exception as exc:  # an undefined answer is the student's error
         text = " ".join(str(exc).split())
-        return {
-            "status": "error",
-            "mistake": None,
-            "detail": f"`{expression}` could not be evaluated: {type(exc).__name__}: {text}",
-        }
+        said = Said(
+            "`{expression}` could not be evaluated: {error}",
+            expression=expression,
+            error=f"{type(exc).__name__}: {text}",
+        )
+        return {"status": "error", "mistake": None, "detail": said, "said": said.to_json()}
     feedback = _setup.run_check(exercise_id, answer)
     return {"status": feedback.status, "mistake": feedback.mistake, "detail": str(feedback)}
 
@@ -237,7 +242,8 @@ def grade(items: list[tuple[str, str, str | None]]) -> None:
     results = []
     for exercise_id, expression, other in items:
         if problems:
-            result = {"status": "tampered", "mistake": None, "detail": "; ".join(problems)}
+            said = Said("{problems}", problems=problems)
+            result = {"status": "tampered", "mistake": None, "detail": said, "said": said.to_json()}
         else:
             result = evaluate(exercise_id, expression)
             if other is not None:

@@ -17,18 +17,20 @@ from pathlib import Path
 from .grade_cells import grading_run
 from .grade_client import run_notebook
 from .grade_folder import make_workspace, package_hashes
+from .grade_language import Said
 from .grade_plan import check_calls, expected_exercises, grading_plan
 from .grade_types import PLAIN, Course, Grade, Job, Result, Settings
 from .grade_verdict import grades_of_run
 
 
 def _unreadable(job: Job, course: Course, error: Exception) -> Result:
-    reason = f"not a readable notebook: {type(error).__name__}: {' '.join(str(error).split())}"
+    said = f"{type(error).__name__}: {' '.join(str(error).split())}"
+    reason = Said("not a readable notebook: {error}", error=said[:475])
     exercises = expected_exercises(course, Path(job.path).name, []) or [""]
     return Result(
         job,
-        [Grade(job.submission, job.notebook, e, "unreadable", "", reason[:500]) for e in exercises],
-        note="unreadable",
+        [Grade(job.submission, job.notebook, e, "unreadable", "", reason) for e in exercises],
+        note=Said("unreadable"),
     )
 
 
@@ -47,9 +49,10 @@ def grade_notebook(job: Job, course: Course, settings: Settings = PLAIN) -> Resu
     if not exercises:
         return Result(
             job,
-            note='no exercises of this course: no check("NN.k", ...) call of a '
-            "known exercise, and the name does not start with a notebook "
-            "number that has exercises",
+            note=Said(
+                'no exercises of this course: no check("NN.k", ...) call of a known exercise, '
+                "and the name does not start with a notebook number that has exercises"
+            ),
         )
     plan = grading_plan(course, cells, exercises)
     with tempfile.TemporaryDirectory(prefix="slamcourse-grade-") as tmp:
@@ -61,6 +64,8 @@ def grade_notebook(job: Job, course: Course, settings: Settings = PLAIN) -> Resu
         changed = sorted(n for n in set(now) | set(hashes) if now.get(n) != hashes.get(n))
         grades = grades_of_run(job, plan, exercises, run, outcome)
     if changed:
-        detail = f"the notebook changed the course's files: {', '.join(changed[:5])}"
+        detail = Said(
+            "the notebook changed the course's files: {files}", files=", ".join(changed[:5])
+        )
         grades = [replace(g, status="tampered", mistake="", detail=detail) for g in grades]
     return Result(job, grades, failed=bool(outcome.stop and outcome.stop.startswith("failed")))

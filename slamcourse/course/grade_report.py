@@ -31,7 +31,7 @@ from ..exercises._language import speaking, translate
 from .grade_feedback import write_feedback
 from .grade_gradebook import STATUS_COLOURS, class_glance
 from .grade_gradebook import STYLE as GLANCE_STYLE
-from .grade_language import ENGLISH, words
+from .grade_language import ENGLISH, in_language, words
 from .grade_scores import (
     SCORE_COLUMNS,
     best_grades,
@@ -226,7 +226,8 @@ def report_html(
             + "</tr>"
         )
         parts += [
-            "<tr>" + _cells([r.job.submission, r.job.notebook, r.note]) + "</tr>" for r in ungraded
+            "<tr>" + _cells([r.job.submission, r.job.notebook, in_language(r.note, tr)]) + "</tr>"
+            for r in ungraded
         ]
         parts.append("</table>")
     parts.append(f"<h2>{tr('Per student')}</h2>")
@@ -247,7 +248,7 @@ def report_html(
             parts.append(
                 "<tr>"
                 + _cells([g.notebook, g.exercise, tr(g.status), g.mistake])
-                + f"<td class='detail'>{html.escape(g.detail)}</td>"
+                + f"<td class='detail'>{html.escape(in_language(g.detail, tr))}</td>"
                 + _cells([g.hints])
                 + "</tr>"
             )

@@ -5,28 +5,44 @@ from __future__ import annotations
 
 from .grade_cells import GradingRun
 from .grade_client import Outcome
+from .grade_language import Said, from_json
 from .grade_plan import Plan
 from .grade_types import Grade, Job
 
 
-def _stop_text(outcome: Outcome, run: GradingRun, timeout: float) -> str:
+def _stop_text(outcome: Outcome, run: GradingRun, timeout: float) -> Said:
     """Why the run stopped, for the teacher: the cell that was running, in student numbers."""
     stop = outcome.stop or ""
     running = run.origin.get(outcome.running) if outcome.running is not None else None
-    cell = f"code cell {running}" if running else "the grader's check of an answer"
+    cell = (
+        Said("code cell {cell}", cell=running)
+        if running
+        else Said("the grader's check of an answer")
+    )
     if stop == "timeout":
-        return f"the notebook did not finish within {timeout:g} s ({cell} was running)"
+        return Said(
+            "the notebook did not finish within {timeout:g} s ({cell} was running)",
+            timeout=timeout,
+            cell=cell,
+        )
     if stop == "died":
-        return f"the kernel died in {cell} (os._exit, a crash, or out of memory)"
-    return f"the grader could not run the notebook: {stop.removeprefix('failed: ')}"
+        return Said("the kernel died in {cell} (os._exit, a crash, or out of memory)", cell=cell)
+    return Said(
+        "the grader could not run the notebook: {error}", error=stop.removeprefix("failed: ")
+    )
 
 
-def _first_error(outcome: Outcome, run: GradingRun, before: int) -> str:
-    """The first error of a student cell before cell ``before``, as a note for an error."""
+def _with_first_error(detail: str, outcome: Outcome, run: GradingRun, before: int) -> str:
+    """``detail`` and the first error of a student cell before cell ``before``, if any."""
     for index in sorted(outcome.errors):
         if index < before and run.origin.get(index):
-            return f"; code cell {run.origin[index]} raised {outcome.errors[index]}"
-    return ""
+            return Said(
+                "{detail}; code cell {cell} raised {error}",
+                detail=detail,
+                cell=run.origin[index],
+                error=outcome.errors[index],
+            )
+    return detail
 
 
 def verdict(result: dict, claimed: str, expressions: tuple[str, str | None]):
@@ -36,7 +52,8 @@ def verdict(result: dict, claimed: str, expressions: tuple[str, str | None]):
     if it did not) gets ``tampered`` unless one of the grader's evaluations (of the course's
     answer or of the notebook's own) was correct.
     """
-    status, mistake, detail = result["status"], result.get("mistake") or "", result["detail"]
+    status, mistake = result["status"], result.get("mistake") or ""
+    detail = from_json(result["said"]) if "said" in result else result["detail"]
     other = result.get("other")
     if (
         claimed
@@ -46,13 +63,21 @@ def verdict(result: dict, claimed: str, expressions: tuple[str, str | None]):
         return (
             "tampered",
             "",
-            (f'the notebook printed "{claimed}" but the grader\'s check says: {detail}'),
+            Said(
+                'the notebook printed "{claimed}" but the grader\'s check says: {detail}',
+                claimed=claimed,
+                detail=detail,
+            ),
         )
     if other:
         graded, own = expressions
-        detail += (
-            f" [graded `{graded}`, the answer of the course's check cell; the notebook's "
-            f"check cell passes `{own}`, which gives: {other['detail']}]"
+        detail = Said(
+            "{detail} [graded `{graded}`, the answer of the course's check cell; the notebook's "
+            "check cell passes `{own}`, which gives: {other}]",
+            detail=detail,
+            graded=graded,
+            own=own,
+            other=from_json(other["said"]) if "said" in other else other["detail"],
         )
     return status, mistake, detail
 
@@ -69,22 +94,27 @@ def grades_of_run(
         results = outcome.results.get(cell) if cell is not None else None
         mistake = ""
         if cell is None:
-            status, detail = (
-                "not attempted",
-                (
-                    f'no check("{exercise_id}", ...) cell, and the '
-                    f"course's notebooks give no answer name for it"
-                ),
+            status = "not attempted"
+            detail: str = Said(
+                'no check("{exercise}", ...) cell, and the course\'s notebooks give no answer '
+                "name for it",
+                exercise=exercise_id,
             )
         elif 0 not in outcome.results and stop is None:
             status = "error"
-            detail = f"the grader's first cell failed: {outcome.errors.get(0, 'no result')}"
+            detail = Said(
+                "the grader's first cell failed: {error}",
+                error=outcome.errors.get(0) or Said("no result"),
+            )
         elif results is None:
             status = "timeout" if stop == "timeout" else "error"
             detail = (
                 _stop_text(outcome, run, job.timeout)
                 if stop
-                else f"the grader's cell raised {outcome.errors.get(cell, 'no result')}"
+                else Said(
+                    "the grader's cell raised {error}",
+                    error=outcome.errors.get(cell) or Said("no result"),
+                )
             )
         else:
             result = next(r for r in results if r["exercise"] == exercise_id)
@@ -92,9 +122,12 @@ def grades_of_run(
                 result, outcome.claims.get(exercise_id, ""), expressions[exercise_id]
             )
             if status == "error":
-                detail += _first_error(outcome, run, cell)
+                detail = _with_first_error(detail, outcome, run, cell)
             if exercise_id in plan.missing_check and status != "tampered":
-                detail += " [the notebook has no check cell for it: graded at its end]"
+                detail = Said(
+                    "{detail} [the notebook has no check cell for it: graded at its end]",
+                    detail=detail,
+                )
         grades.append(
             Grade(
                 job.submission,

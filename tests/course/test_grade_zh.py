@@ -203,8 +203,9 @@ def test_claims_are_found_in_every_language_and_only_claims():
 
 
 def _templates_of_the_code() -> set[str]:
-    """Every literal ``tr("...")`` of ``slamcourse/course/grade*.py``, and the names the code
-    passes to ``tr`` from tables: statuses, exercise kinds, column names."""
+    """Every literal ``tr("...")`` and ``Said("...")`` (an explanation of a grade, written in
+    the report's language) of ``slamcourse/course/grade*.py``, and the names the code passes to
+    ``tr`` from tables: statuses, exercise kinds, column names."""
     found = set(STATUSES) | set(KINDS) | set(FEEDBACK_COLUMNS) | set(GRADE_COLUMNS[1:])
     found |= {
         "exercise",
@@ -219,7 +220,7 @@ def _templates_of_the_code() -> set[str]:
             if (
                 isinstance(node, ast.Call)
                 and isinstance(node.func, ast.Name)
-                and node.func.id == "tr"
+                and node.func.id in ("tr", "Said")
                 and node.args
                 and isinstance(node.args[0], ast.Constant)
             ):

@@ -59,7 +59,7 @@ def _chinese(path: Path, solutions: bool):
     return nbformat.read(folder / path.name, as_version=4)
 
 
-def _sentences(text: str) -> list[str]:
+def english_sentences(text: str) -> list[str]:
     return [
         m.group(0)
         for m in SENTENCE.finditer(text)
@@ -68,10 +68,10 @@ def _sentences(text: str) -> list[str]:
 
 
 def test_the_sentence_detector_finds_english_and_not_formulas():
-    assert _sentences("slerp 总转角 72.4°，Euler angles interpolated in the world") == [
+    assert english_sentences("slerp 总转角 72.4°，Euler angles interpolated in the world") == [
         "Euler angles interpolated in the world"
     ]
-    assert _sentences("(R11, R21) == cos(theta) (cos psi, sin psi)： True，Rz Ry Rx") == []
+    assert english_sentences("(R11, R21) == cos(theta) (cos psi, sin psi)： True，Rz Ry Rx") == []
 
 
 @pytest.mark.parametrize("solutions", [True, False], ids=["solutions", "student"])
@@ -81,7 +81,7 @@ def test_chinese_notebooks_print_no_english_sentence(path, solutions):
     found = {
         cell.id: said
         for cell in _chinese(path, solutions).cells
-        if cell.cell_type == "code" and (said := _sentences(_text_outputs(cell, library)))
+        if cell.cell_type == "code" and (said := english_sentences(_text_outputs(cell, library)))
     }
     assert found == {}
 
