@@ -13,7 +13,9 @@ In a notebook::
 
 prints ``all 11 packages present and recent enough``, or one line per problem and what to do.
 From a shell, ``python -m slamcourse.course.envcheck`` prints the same and exits 1 if something
-is wrong.
+is wrong. The lines are in the notebook's language, the one the views speak
+(:func:`slamcourse.viz.words.language`: ``setup(lang="zh")`` in a Chinese notebook, else
+``SLAMCOURSE_LANG``), from :data:`MESSAGES`; English where a language has no table there.
 """
 
 from __future__ import annotations
@@ -44,7 +46,31 @@ MINIMUM_PYTHON = (3, 10)
 #: What to do about any problem, from the repository root.
 FIX = "run `python -m pip install -r environment.txt` from the repository root"
 
+#: The lines of the check in other languages: English template -> translation, per language.
+MESSAGES = {
+    "zh": {
+        "all {n} packages present and recent enough": "全部 {n} 个软件包都已安装，且版本足够新",
+        "{name}: missing (the course needs {name} >= {minimum})": "{name}：未安装（课程需要 "
+        "{name} >= {minimum}）",
+        "{name}: version {installed!r} not understood (the course needs >= {minimum})": "{name}："
+        "无法识别版本号 {installed!r}（课程需要 >= {minimum}）",
+        "{name}: {installed} is too old (the course needs >= {minimum})": "{name}：{installed} "
+        "版本太旧（课程需要 >= {minimum}）",
+        "Python {have} is too old (the course needs >= {need})": "Python {have} 版本太旧（课程"
+        "需要 >= {need}）",
+        "{count} problem(s): {fix}": "{count} 个问题：{fix}",
+        FIX: "在仓库根目录下运行 `python -m pip install -r environment.txt`",
+    },
+}
+
 _RELEASE = re.compile(r"(\d+)(?:\.(\d+))?")
+
+
+def _said(template: str, **fields) -> str:
+    """``template`` in the notebook's language (:data:`MESSAGES`), formatted."""
+    from ..viz.words import language
+
+    return MESSAGES.get(language(), {}).get(template, template).format(**fields)
 
 
 def release(version: str) -> tuple[int, int]:
@@ -75,13 +101,25 @@ def installed_version(distribution: str) -> str | None:
 def package_problem(name: str, minimum: str, installed: str | None) -> str | None:
     """The one-line problem with one package, or None if ``installed`` is at least ``minimum``."""
     if installed is None:
-        return f"{name}: missing (the course needs {name} >= {minimum})"
+        return _said(
+            "{name}: missing (the course needs {name} >= {minimum})", name=name, minimum=minimum
+        )
     try:
         too_old = release(installed) < release(minimum)
     except ValueError:
-        return f"{name}: version {installed!r} not understood (the course needs >= {minimum})"
+        return _said(
+            "{name}: version {installed!r} not understood (the course needs >= {minimum})",
+            name=name,
+            installed=installed,
+            minimum=minimum,
+        )
     if too_old:
-        return f"{name}: {installed} is too old (the course needs >= {minimum})"
+        return _said(
+            "{name}: {installed} is too old (the course needs >= {minimum})",
+            name=name,
+            installed=installed,
+            minimum=minimum,
+        )
     return None
 
 
@@ -113,7 +151,9 @@ def environment_problems(
     problems = []
     if python < MINIMUM_PYTHON:
         have, need = (".".join(map(str, v)) for v in (python, MINIMUM_PYTHON))
-        problems.append(f"Python {have} is too old (the course needs >= {need})")
+        problems.append(
+            _said("Python {have} is too old (the course needs >= {need})", have=have, need=need)
+        )
     for name, minimum in minimums.items():
         problem = package_problem(name, minimum, version_of(name))
         if problem is not None:
@@ -124,8 +164,8 @@ def environment_problems(
 def report(problems: list[str], n_packages: int) -> list[str]:
     """The lines :func:`check_environment` prints for ``problems`` among ``n_packages``."""
     if not problems:
-        return [f"all {n_packages} packages present and recent enough"]
-    return [*problems, f"{len(problems)} problem(s): {FIX}"]
+        return [_said("all {n} packages present and recent enough", n=n_packages)]
+    return [*problems, _said("{count} problem(s): {fix}", count=len(problems), fix=_said(FIX))]
 
 
 def _print_report() -> list[str]:

@@ -123,3 +123,31 @@ def test_command_line():
         [sys.executable, "-m", "slamcourse.course.envcheck"], capture_output=True, text=True
     )
     assert (run.returncode, run.stdout) == (0, "all 11 packages present and recent enough\n")
+
+
+def test_the_report_speaks_the_notebooks_language(monkeypatch, capsys):
+    """In a Chinese notebook (``setup(lang="zh")`` sets the views' language) the lines are
+    Chinese, every template of the table keeping its fields; elsewhere English."""
+    import string
+
+    from slamcourse.viz import words
+
+    for english, chinese in envcheck.MESSAGES["zh"].items():
+        fields = [(n, c) for _, n, _, c in string.Formatter().parse(english) if n]
+        assert sorted(fields) == sorted(
+            (n, c) for _, n, _, c in string.Formatter().parse(chinese) if n
+        )
+    monkeypatch.setattr(words, "_override", ["zh"])
+    envcheck.check_environment()
+    assert capsys.readouterr().out == "全部 11 个软件包都已安装，且版本足够新\n"
+    monkeypatch.setattr(
+        envcheck, "installed_version", lambda name: None if name == "ipywidgets" else "99.0"
+    )
+    assert envcheck.main() == 1
+    assert capsys.readouterr().out.splitlines() == [
+        "ipywidgets：未安装（课程需要 ipywidgets >= 8.1）",
+        "1 个问题：在仓库根目录下运行 `python -m pip install -r environment.txt`",
+    ]
+    monkeypatch.setattr(words, "_override", ["en"])
+    assert envcheck.main() == 1
+    assert capsys.readouterr().out.startswith("ipywidgets: missing")

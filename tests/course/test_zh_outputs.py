@@ -24,7 +24,6 @@ FUNCTION_WORDS |= {"at", "no", "as", "be", "from", "or", "per", "it", "has", "so
 #: ValueErrors and warnings, numpy's errors, the calculator's text, a data file): cell id ->
 #: (a pattern of those lines, what they are). The cell's other lines are the course's.
 LIBRARY_TEXT = {
-    "00_start_here": {"6385aa1d": (r"", "the environment check's report")},
     "02_rotation_matrices_and_transforms": {"b204bc8c": (r"\s", "the core's ValueError messages")},
     "04_euler_angles_gimbal_lock": {
         "0af1ebc4": (r"GimbalLockWarning: |\s", "the core's GimbalLockWarning")
