@@ -8,6 +8,18 @@ from pathlib import Path
 import pytest
 
 from slamcourse.course import envcheck
+from slamcourse.viz import words
+
+
+@pytest.fixture(autouse=True)
+def english_views(monkeypatch):
+    """The check speaks the views' language: every test starts in English, whatever the
+    environment or an earlier test (a notebook's setup(lang="zh")) set."""
+    monkeypatch.delenv(words.LANGUAGE_VARIABLE, raising=False)
+    words.reset_language()
+    yield
+    words.reset_language()
+
 
 ENVIRONMENT_TXT = Path(__file__).resolve().parents[2] / "environment.txt"
 COURSE_PACKAGES = [
@@ -129,8 +141,6 @@ def test_the_report_speaks_the_notebooks_language(monkeypatch, capsys):
     """In a Chinese notebook (``setup(lang="zh")`` sets the views' language) the lines are
     Chinese, every template of the table keeping its fields; elsewhere English."""
     import string
-
-    from slamcourse.viz import words
 
     for english, chinese in envcheck.MESSAGES["zh"].items():
         fields = [(n, c) for _, n, _, c in string.Formatter().parse(english) if n]
