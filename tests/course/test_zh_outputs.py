@@ -106,3 +106,35 @@ def test_no_translated_label_shows_its_english_in_the_chinese_outputs(path):
         if words != chinese and " " in words and translate._WORD.search(words) and words in shown:
             left.append(words)
     assert left == []
+
+
+#: A number an output shows: computed values have a decimal point, an exponent or two digits
+#: (a one-digit integer may be prose: "rounding to 2 decimals" is "两位小数" in Chinese).
+NUMBER = re.compile(r"[-+]?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
+
+
+def _numbers(cell) -> list[str]:
+    """The numbers of what nbval compares: the streams and ``text/plain``."""
+    shown = [o.text if o.output_type == "stream" else "" for o in cell.get("outputs", [])]
+    shown += [o.get("data", {}).get("text/plain", "") for o in cell.get("outputs", [])]
+    return sorted(
+        n
+        for n in NUMBER.findall("\n".join(shown))
+        if len(n.lstrip("+-")) > 1 or not n.lstrip("+-").isdigit()
+    )
+
+
+@pytest.mark.parametrize("path", SOLUTIONS, ids=[p.stem[:2] for p in SOLUTIONS])
+def test_the_chinese_notebooks_print_the_numbers_of_the_english_ones(path):
+    """The translated code computes what the English code computes: every cell whose output
+    nbval compares shows the same numbers in both languages (a translated label that the code
+    looked up, or a changed format, would change them or stop the cell)."""
+    chinese = {cell.id: cell for cell in _chinese(path, True).cells}
+    differ = [
+        cell.id
+        for cell in nbformat.read(path, as_version=4).cells
+        if cell.cell_type == "code"
+        and "nbval-ignore-output" not in cell.metadata.get("tags", [])
+        and _numbers(cell) != _numbers(chinese[cell.id])
+    ]
+    assert differ == []
