@@ -291,10 +291,14 @@ ALL_RAN = """() => {
     const prompts = [...document.querySelectorAll('.jp-CodeCell .jp-InputPrompt')];
     return prompts.length > 0 && prompts.every(p => /\\[\\d+\\]/.test(p.innerText));
 }"""
-#: The formulas MathJax drew, those it could not (errors, characters of a fallback font).
+#: The formulas MathJax drew, those it could not (errors, characters of a fallback font). Chinese
+#: words in a formula's \text{...} are drawn by the page's CJK font (MathJax has no CJK glyphs:
+#: an mjx-utext of CJK characters and full-width punctuation only), as JupyterLab draws them.
 MATH_STATE = """(root) => {
     const scope = document.querySelector(root) || document;
+    const cjk = /^[\\s\\u3000-\\u303f\\u4e00-\\u9fff\\uff00-\\uffef]+$/;
     const text = [...scope.querySelectorAll('mjx-merror, mjx-utext')]
+        .filter(e => !(e.tagName === 'MJX-UTEXT' && cjk.test(e.textContent)))
         .map(e => e.closest('mjx-container').textContent.slice(0, 60));
     const body = scope.innerText || '';
     if (body.includes('Math Processing Error')) text.push('Math Processing Error');
