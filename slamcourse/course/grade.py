@@ -37,11 +37,12 @@ from __future__ import annotations
 
 import os
 import sys
+from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 from ..exercises import load_all
-from .grade_language import LANGUAGES, Said, words
+from .grade_language import ENGLISH, LANGUAGES, Said, in_language, words
 from .grade_notebook import grade_notebook
 from .grade_plan import load_course
 from .grade_report import write_outputs
@@ -107,10 +108,13 @@ def find_jobs(paths: list[str], timeout: float) -> list[Job]:
     return jobs
 
 
-def describe(result: Result) -> str:
-    """How the progress report names a graded notebook: ``alice 01_x.ipynb: 3 of 4 correct``."""
+def describe(result: Result, tr: Callable[..., str] = ENGLISH) -> str:
+    """How the progress report names a graded notebook: ``alice 01_x.ipynb: 3 of 4 correct``
+    (in the report's language, ``tr``)."""
     correct = sum(g.status == "correct" for g in result.grades)
-    said = result.note or f"{correct} of {len(result.grades)} correct"
+    said = in_language(result.note, tr) or tr(
+        "{correct} of {total} correct", correct=correct, total=len(result.grades)
+    )
     return f"{result.job.submission} {result.job.notebook}: {said}"
 
 
@@ -133,12 +137,17 @@ def _as_graded(futures: dict, jobs: list[Job]):
 
 
 def grade_all(
-    jobs: list[Job], n_jobs: int, stream=None, settings: Settings = PLAIN
+    jobs: list[Job],
+    n_jobs: int,
+    stream=None,
+    settings: Settings = PLAIN,
+    tr: Callable[..., str] = ENGLISH,
 ) -> list[Result]:
     """Grade every job with ``n_jobs`` notebooks at once; results in the order of ``jobs``.
 
     Each notebook is reported on ``stream`` (default stderr) as it is graded, by
-    :func:`~slamcourse.course.progress.progress`: a bar on a terminal, else a line each.
+    :func:`~slamcourse.course.progress.progress`: a bar on a terminal, else a line each, in the
+    language of ``tr``.
     """
     course = load_course()
     results: dict[int, Result] = {}
@@ -148,7 +157,11 @@ def grade_all(
             for number, job in enumerate(jobs)
         }
         graded = progress(
-            _as_graded(futures, jobs), len(jobs), "grade", lambda item: describe(item[1]), stream
+            _as_graded(futures, jobs),
+            len(jobs),
+            "grade",
+            lambda item: describe(item[1], tr),
+            stream,
         )
         for number, result in graded:
             results[number] = result
@@ -260,7 +273,7 @@ def run(args) -> int:
     except (UsageError, SandboxError, PointsError) as exc:
         print(f"slamcourse grade: {exc}", file=sys.stderr)
         return 2
-    results = grade_all(jobs, args.jobs, settings=Settings(sandbox, args.exam))
+    results = grade_all(jobs, args.jobs, settings=Settings(sandbox, args.exam), tr=words(args.lang))
     out = Path(args.out)
     write_outputs(out, results, points, said, args.feedback, args.lang)
     print(summary_line(results, out, said, args.feedback, args.lang))

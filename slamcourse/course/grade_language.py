@@ -61,6 +61,7 @@ ZH: dict[str, str] = {
     "why": "原因",
     "Per student": "按学生",
     "{submission}: {correct} of {total} correct": "{submission}：{total} 道练习中 {correct} 道正确",
+    "{correct} of {total} correct": "{total} 道练习中 {correct} 道正确",
     "status": "结果",
     "mistake": "常见错误",
     "detail": "检查的说明",

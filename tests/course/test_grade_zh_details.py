@@ -58,9 +58,13 @@ def _class(root: Path) -> Path:
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
     root = tmp_path_factory.mktemp("grade_zh_details")
-    kept = []
+    kept, progress = [], io.StringIO()
     grade_all = grade.grade_all
-    with pytest.MonkeyPatch.context() as mp, contextlib.redirect_stdout(io.StringIO()):
+    with (
+        pytest.MonkeyPatch.context() as mp,
+        contextlib.redirect_stdout(io.StringIO()),
+        contextlib.redirect_stderr(progress),
+    ):
         mp.setattr(grade, "grade_all", lambda *a, **k: kept.extend(grade_all(*a, **k)) or kept)
         status = cli.main(
             ["grade", str(_class(root)), "--out", str(root / "zh"), "--jobs", "2",
@@ -68,7 +72,7 @@ def graded(tmp_path_factory):
         )  # fmt: skip
     write_outputs(root / "en", kept, {}, "no sandbox", feedback=True, lang="en")
     rows = list(csv.DictReader(io.StringIO((root / "zh" / "grades.csv").read_text("utf-8"))))
-    return {"status": status, "root": root, "rows": rows}
+    return {"status": status, "root": root, "rows": rows, "progress": progress.getvalue()}
 
 
 def _shown(page: str) -> str:
@@ -132,3 +136,12 @@ def test_a_said_text_is_its_english_and_crosses_processes_and_json():
     listed = Said("{problems}", problems=[Said("the grader's first cell did not run")] * 2)
     assert in_language(listed, words("zh")) == "；".join(["评分程序的第一个单元格没有运行"] * 2)
     assert in_language("练习 01.1：正确 - x", words("zh")) == "练习 01.1：正确 - x"  # as it is
+
+
+def test_the_progress_lines_are_in_the_reports_language(graded):
+    lines = graded["progress"].splitlines()
+    assert "died 01_died.ipynb: 4 道练习中 0 道正确" in " ".join(lines)
+    assert any(line.endswith("other notes.ipynb: 没有本课程的练习：既没有对已知练习的 "
+                             'check("NN.k", ...) 调用，文件名也不是以含练习的笔记本编号开头')
+               for line in lines)  # fmt: skip
+    assert "correct" not in graded["progress"]
