@@ -9,6 +9,18 @@ from pathlib import Path
 import pytest
 
 from slamcourse.course import envcheck
+from slamcourse.viz import words
+
+
+@pytest.fixture(autouse=True)
+def english_views(monkeypatch):
+    """The check speaks the views' language: every test starts in English, whatever the
+    environment or an earlier test (a notebook's setup(lang="zh")) set."""
+    monkeypatch.delenv(words.LANGUAGE_VARIABLE, raising=False)
+    words.reset_language()
+    yield
+    words.reset_language()
+
 
 ENVIRONMENT_TXT = Path(__file__).resolve().parents[2] / "environment.txt"
 COURSE_PACKAGES = [
@@ -131,3 +143,29 @@ def test_command_line():
         [sys.executable, "-m", "slamcourse.course.envcheck"], capture_output=True, text=True
     )
     assert (run.returncode, run.stdout) == (0, "all 12 packages present and recent enough\n")
+
+
+def test_the_report_speaks_the_notebooks_language(monkeypatch, capsys):
+    """In a Chinese notebook (``setup(lang="zh")`` sets the views' language) the lines are
+    Chinese, every template of the table keeping its fields; elsewhere English."""
+    import string
+
+    for english, chinese in envcheck.MESSAGES["zh"].items():
+        fields = [(n, c) for _, n, _, c in string.Formatter().parse(english) if n]
+        assert sorted(fields) == sorted(
+            (n, c) for _, n, _, c in string.Formatter().parse(chinese) if n
+        )
+    monkeypatch.setattr(words, "_override", ["zh"])
+    envcheck.check_environment()
+    assert capsys.readouterr().out == "全部 12 个软件包都已安装，且版本足够新\n"
+    monkeypatch.setattr(
+        envcheck, "installed_version", lambda name: None if name == "ipywidgets" else "99.0"
+    )
+    assert envcheck.main() == 1
+    assert capsys.readouterr().out.splitlines() == [
+        "ipywidgets：未安装（课程需要 ipywidgets >= 8.1）",
+        "1 个问题：在仓库根目录下运行 `python -m pip install -r environment.txt`",
+    ]
+    monkeypatch.setattr(words, "_override", ["en"])
+    assert envcheck.main() == 1
+    assert capsys.readouterr().out.startswith("ipywidgets: missing")
