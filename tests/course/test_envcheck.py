@@ -11,17 +11,6 @@ import pytest
 from slamcourse.course import envcheck
 from slamcourse.viz import words
 
-
-@pytest.fixture(autouse=True)
-def english_views(monkeypatch):
-    """The check speaks the views' language: every test starts in English, whatever the
-    environment or an earlier test (a notebook's setup(lang="zh")) set."""
-    monkeypatch.delenv(words.LANGUAGE_VARIABLE, raising=False)
-    words.reset_language()
-    yield
-    words.reset_language()
-
-
 ENVIRONMENT_TXT = Path(__file__).resolve().parents[2] / "environment.txt"
 COURSE_PACKAGES = [
     "jupyterlab",

@@ -7,16 +7,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import pytest
 
-from slamcourse.viz import plot, words
-
-
-@pytest.fixture(autouse=True)
-def english_views(monkeypatch):
-    """Every view test starts in English, whatever the environment or an earlier test set."""
-    monkeypatch.delenv(words.LANGUAGE_VARIABLE, raising=False)
-    words.reset_language()
-    yield
-    words.reset_language()
+from slamcourse.viz import plot
 
 
 @pytest.fixture
