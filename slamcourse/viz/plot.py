@@ -41,6 +41,13 @@ def _triad_segments(R: np.ndarray, t: np.ndarray, length: float) -> np.ndarray:
     return np.stack([start, end], axis=-2)
 
 
+def _directions(value, name: str, dim: int) -> np.ndarray:
+    """``value`` as an ``(k, dim)`` array of directions; empty (``()``, ``[]``) gives ``k = 0``."""
+    if np.size(value) == 0:
+        return np.zeros((0, dim))
+    return as_array(value, name, (dim,)).reshape(-1, dim)
+
+
 def _is_3d(ax) -> bool:
     """True for a 3D (``mplot3d``) axes."""
     return getattr(ax, "name", "") == "3d"
@@ -142,7 +149,7 @@ def set_axes_equal(ax, margin=0.0):
     return ax
 
 
-def plot_frame(ax, T, label=None, length=1.0, **line_kwargs):
+def plot_frame(ax, T, label=None, length=1.0, label_avoid=(), **line_kwargs):
     """Draw a frame: its x, y, z axes as red, green, blue lines from its origin, and its label.
 
     Parameters
@@ -153,9 +160,13 @@ def plot_frame(ax, T, label=None, length=1.0, **line_kwargs):
         The frame's pose in the plot's coordinates: axis ``k`` runs from ``t`` to
         ``t + length * R[:, k]``.
     label : str, optional
-        Text written at the frame's origin, e.g. ``"{W}"``.
+        Text written beside the frame's origin, e.g. ``"{W}"``, by :func:`plot_label`: on the
+        side of the origin that none of the three axes leaves to, in the view as drawn.
     length : float, optional
         Length of each axis line.
+    label_avoid : array_like, shape (k, 3), optional
+        Directions of further lines that leave the origin (a path through it, an arrow that
+        ends there), which the label keeps clear of as well.
     **line_kwargs
         Passed to ``ax.plot`` (e.g. ``linewidth``, ``alpha``, ``linestyle``); not ``color``.
 
@@ -173,8 +184,66 @@ def plot_frame(ax, T, label=None, length=1.0, **line_kwargs):
     pairs = zip(segments, AXIS_COLORS, strict=True)
     lines = [ax.plot(*seg.T, color=c, **line_kwargs)[0] for seg, c in pairs]
     if label is not None:
-        ax.text(*t, label, ha="right", va="top")
+        avoid = np.concatenate([length * R.T, _directions(label_avoid, "label_avoid", 3)])
+        plot_label(ax, t, label, avoid=avoid)
     return lines
+
+
+def plot_label(ax, position, text, avoid=(), pad=4.0, **text_kwargs):
+    """Write ``text`` beside ``position``, on the side of it that the given lines do not take.
+
+    The four screen quadrants around the point (right and up of it, left and up, ...) are
+    candidates; the label goes in the one whose diagonal is farthest in angle from every
+    direction of ``avoid`` (the lines that leave the point: a frame's axes, an arrow's shaft),
+    aligned so that its box lies inside that quadrant with its nearest corner ``pad`` points
+    from the point, right and left, up and down. A quadrant that no line enters is at least 45°
+    from each, so it is the one chosen when there is one, and then no line crosses the label:
+    with up to three lines there always is. In 3D the quadrant is chosen each time the figure is
+    drawn, in the view as drawn (``view_init`` after drawing, an interactive rotation).
+
+    Parameters
+    ----------
+    ax : Axes3D or Axes
+        The axes; 3D axes take 3D points and directions, 2D axes 2D ones.
+    position : array_like, shape (3,) or (2,)
+        The point the label belongs to.
+    text : str
+        The label.
+    avoid : array_like, shape (k, 3) or (k, 2), optional
+        The directions of the lines that leave the point, in the plot's coordinates.
+    pad : float, optional
+        Gap between the point and the label's box, in points, along x and along y.
+    **text_kwargs
+        Passed to the text (e.g. ``color``, ``fontsize``); not the alignment.
+
+    Returns
+    -------
+    matplotlib.text.Text
+        The label (in 3D a ``Text3D`` whose ``get_position_3d()`` is ``position`` and whose
+        ``get_window_extent()`` is its box as drawn).
+    """
+    dim = 3 if _is_3d(ax) else 2
+    position = as_array(position, "position", (dim,))
+    avoid = _directions(avoid, "avoid", dim)
+    pad = check_positive(pad, "pad")
+    if dim == 3:
+        from ._clear_label import ClearLabel3D
+
+        label = ClearLabel3D(position, text, avoid, pad, **text_kwargs)
+        ax.add_artist(label)
+        return label
+    from ._clear_label import alignment, clearest_quadrant
+
+    screen = ax.transData.transform(np.vstack([position, position + avoid]))
+    sx, sy = clearest_quadrant(screen[1:] - screen[0])
+    return ax.annotate(
+        text,
+        position,
+        xytext=(sx * pad, sy * pad),
+        textcoords="offset points",
+        **alignment(sx, sy),
+        **text_kwargs,
+    )
 
 
 def plot_point(ax, p, label=None, color="black", **marker_kwargs):
@@ -219,7 +288,7 @@ def plot_vector(ax, v, origin=None, label=None, color="black", **arrow_kwargs):
     origin : array_like, optional
         Where the arrow starts; zeros by default.
     label : str, optional
-        Text written at the arrow's tip.
+        Text written just beyond the arrow's tip, clear of the arrow (:func:`plot_label`).
     color : color, optional
         Colour of the arrow.
     **arrow_kwargs
@@ -239,7 +308,7 @@ def plot_vector(ax, v, origin=None, label=None, color="black", **arrow_kwargs):
         arrow_kwargs.update(angles="xy", scale_units="xy", scale=1)
     arrow = ax.quiver(*origin, *v, color=color, **arrow_kwargs)
     if label is not None:
-        ax.text(*(origin + v), f" {label}", color=color)
+        plot_label(ax, origin + v, label, avoid=-v[None], color=color)
     return arrow
 
 
@@ -321,7 +390,7 @@ def plot_trajectory(ax, poses, every=None, triad_length=None, color="black", **l
     return path, triads
 
 
-def plot_pose_2d(ax, x, y, theta, label=None, length=1.0, **line_kwargs):
+def plot_pose_2d(ax, x, y, theta, label=None, length=1.0, label_avoid=(), **line_kwargs):
     r"""Draw a 2D robot pose: a dot at ``(x, y)`` and its body x (red) and y (green) axes.
 
     The body axes are the columns of the 2D rotation
@@ -337,9 +406,13 @@ def plot_pose_2d(ax, x, y, theta, label=None, length=1.0, **line_kwargs):
     theta : float
         The heading in radians, counter-clockwise from the plot's x axis.
     label : str, optional
-        Text written at the position.
+        Text written beside the position, by :func:`plot_label`: on the side of it that
+        neither axis leaves to.
     length : float, optional
         Length of each axis line.
+    label_avoid : array_like, shape (k, 2), optional
+        Directions of further lines that leave the position (an arrow that ends there), which
+        the label keeps clear of as well.
     **line_kwargs
         Passed to ``ax.plot`` for the two axis lines.
 
@@ -360,7 +433,10 @@ def plot_pose_2d(ax, x, y, theta, label=None, length=1.0, **line_kwargs):
         )[0]
         for k in range(2)
     ]
-    lines.append(plot_point(ax, origin, label=label))
+    lines.append(plot_point(ax, origin))
+    if label is not None:
+        avoid = np.concatenate([length * R.T, _directions(label_avoid, "label_avoid", 2)])
+        plot_label(ax, origin, label, avoid=avoid)
     return lines
 
 

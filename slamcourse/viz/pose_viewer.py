@@ -158,8 +158,10 @@ def draw_pose(ax, T, body_length=0.8, limit=VIEW_LIMIT):
     """Draw the world frame W, the body frame B at ``T = T_world_body`` and the translation.
 
     The world axes have length 1, the body axes ``body_length`` (both red, green, blue for x, y,
-    z); a grey arrow runs from W's origin to B's origin (the translation ``t``) and a dotted line
-    drops from B's origin to the ground plane z = 0, so that the height can be read. The view is
+    z); a grey arrow runs from W's origin to B's origin (the translation ``t``, its name beside
+    its middle) and a dotted line drops from B's origin to the ground plane z = 0, so that the
+    height can be read; the frames' names keep clear of their axes, of the arrow and of the
+    dotted line (:func:`slamcourse.viz.plot.plot_label`). The view is
     the fixed cube ``[-limit, limit]^3`` with equal aspect, so that poses can be compared.
 
     Parameters
@@ -179,7 +181,7 @@ def draw_pose(ax, T, body_length=0.8, limit=VIEW_LIMIT):
         ``"world"`` and ``"body"``: the x, y, z axis lines of each frame (as
         :func:`slamcourse.viz.plot.plot_frame`); ``"translation"``: the arrow.
     """
-    from .plot import plot_frame, plot_path, plot_vector
+    from .plot import plot_frame, plot_label, plot_path, plot_vector
 
     T = as_array(T, "T", (4, 4))
     if T.ndim != 2:
@@ -187,12 +189,16 @@ def draw_pose(ax, T, body_length=0.8, limit=VIEW_LIMIT):
     T = make_transform(T[:3, :3], T[:3, 3])  # checks that R is a rotation
     limit = check_positive(limit, "limit")
     t = T[:3, 3]
+    ground = np.array([t[0], t[1], 0.0])
     artists = {
-        "world": plot_frame(ax, np.eye(4), label="{W}", length=1.0),
-        "translation": plot_vector(ax, t, color="0.35", label="t", linewidth=1.5),
-        "body": plot_frame(ax, T, label="{B}", length=body_length, linewidth=3.0),
+        "world": plot_frame(ax, np.eye(4), label="{W}", length=1.0, label_avoid=t),
+        "translation": plot_vector(ax, t, color="0.35", linewidth=1.5),
+        "body": plot_frame(
+            ax, T, label="{B}", length=body_length, linewidth=3.0, label_avoid=[-t, ground - t]
+        ),
     }
-    plot_path(ax, np.stack([t, [t[0], t[1], 0.0]]), color="0.6", linestyle=":", linewidth=1.0)
+    plot_label(ax, t / 2, "t", avoid=[t, -t], color="0.35")  # beside the arrow's middle
+    plot_path(ax, np.stack([t, ground]), color="0.6", linestyle=":", linewidth=1.0)
     ticks = np.arange(-np.floor(limit), np.floor(limit) + 1.0)  # whole metres
     for set_limits, set_ticks in (
         (ax.set_xlim3d, ax.set_xticks),

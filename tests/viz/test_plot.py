@@ -12,10 +12,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 from matplotlib.colors import to_rgb
+from mpl_toolkits.mplot3d import proj3d
 from scipy.spatial.transform import Rotation
 
 from slamcourse.viz import plot
+from slamcourse.viz._clear_label import clearest_quadrant
 from slamcourse.viz.gimbal import plot_gimbal
 
 RGB = [(1.0, 0.0, 0.0), to_rgb("green"), (0.0, 0.0, 1.0)]
@@ -110,6 +114,140 @@ def test_plot_frame_draws_red_green_blue_columns_of_r_at_t(ax3d):
     for a, b in zip(lines, same, strict=True):
         np.testing.assert_array_equal(line_points(a), line_points(b))
         assert b.get_alpha() == 0.3
+
+
+#: Views (elevation, azimuth) the label tests draw in: the default, the notebooks' own, from
+#: below, from nearly straight above and edge on.
+VIEWS = [(30, -60), (20, 20), (22, -70), (-40, 135), (85, 10), (0, 0)]
+
+
+def screen_points(ax, points):
+    """Display pixels of 3D (after a draw: in the view as drawn) or 2D data points."""
+    points = np.asarray(points, dtype=float)
+    if ax.name == "3d":
+        x, y, _ = proj3d.proj_transform(*points.T, ax.get_proj())
+        points = np.column_stack([x, y])
+    return ax.transData.transform(points)
+
+
+def unit_cube(ax):
+    """View the cube [-1, 1]^3 with equal aspect."""
+    ax.set_xlim3d(-1, 1), ax.set_ylim3d(-1, 1), ax.set_zlim3d(-1, 1)
+    plot.set_axes_equal(ax)
+
+
+def gap_to_box(box, points):
+    """Smallest distance in pixels from the points to the box (0 for a point inside it)."""
+    dx = np.maximum(np.maximum(box.x0 - points[:, 0], points[:, 0] - box.x1), 0.0)
+    dy = np.maximum(np.maximum(box.y0 - points[:, 1], points[:, 1] - box.y1), 0.0)
+    return np.hypot(dx, dy).min()
+
+
+def assert_label_clear(ax, label, point, segments, pad=4.0):
+    """The label's box, as drawn, touches none of the segments (drawn from ``point``, each
+    sampled at 200 points) by less than ``pad`` points, and its corner nearest ``point`` is
+    ``pad`` points from it along x and y: beside the point, not just anywhere."""
+    fig = ax.figure
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    box = label.get_window_extent(renderer)
+    pad_px = renderer.points_to_pixels(pad)
+    s = np.linspace(0.0, 1.0, 200)[:, None]
+    for start, end in segments:
+        line = screen_points(ax, start + s * (np.asarray(end) - start))
+        assert gap_to_box(box, line) >= 0.999 * pad_px
+    origin = screen_points(ax, [point])[0]
+    corner_gaps = [
+        min(abs(box.x0 - origin[0]), abs(box.x1 - origin[0])),
+        min(abs(box.y0 - origin[1]), abs(box.y1 - origin[1])),
+    ]
+    np.testing.assert_allclose(corner_gaps, pad_px, rtol=1e-6)
+
+
+#: A screen direction of up to 100 pixels, not one seen end on (clearest_quadrant ignores those
+#: shorter than 1e-9 pixels).
+SCREEN_DIRECTION = st.tuples(st.floats(-100, 100), st.floats(-100, 100)).filter(
+    lambda d: np.hypot(*d) > 1e-6
+)
+
+
+@given(st.lists(SCREEN_DIRECTION, max_size=3))
+def test_clearest_quadrant_is_one_no_direction_enters(directions):
+    """No direction enters the chosen quadrant, but for one along its edge to within 1e-9 of its
+    length (a line that would reach a label pad pixels off its edge after 1e9 pad pixels)."""
+    sx, sy = clearest_quadrant(np.array(directions).reshape(-1, 2))
+    for dx, dy in directions:
+        edge = 1e-9 * np.hypot(dx, dy)
+        assert sx * dx <= edge or sy * dy <= edge
+
+
+def test_clearest_quadrant_prefers_right_and_up_among_equals():
+    assert clearest_quadrant(np.zeros((0, 2))) == (1.0, 1.0)
+    assert clearest_quadrant([[0.0, -1.0]]) == (1.0, 1.0)  # below: right-up and left-up tie
+    assert clearest_quadrant([[0.03, -1.0]]) == (1.0, 1.0)  # leaning by 2 degrees: still a tie
+    assert clearest_quadrant([[0.0, 1.0]]) == (1.0, -1.0)
+    assert clearest_quadrant([[1.0, 0.0], [0.0, 1.0]]) == (-1.0, -1.0)
+    assert clearest_quadrant([[1.0, 1.0], [-1.0, 1.0], [1.0, -1.0]]) == (-1.0, -1.0)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_plot_frame_label_clears_its_axes_in_every_view(ax3d, seed):
+    R = Rotation.random(random_state=seed).as_matrix()
+    t = np.array([0.3, -0.2, 0.1])
+    plot.plot_frame(ax3d, (R, t), label="{C}", length=0.6)
+    (label,) = ax3d.texts
+    np.testing.assert_array_equal(label.get_position_3d(), t)
+    unit_cube(ax3d)
+    for elev, azim in VIEWS:
+        ax3d.view_init(elev=elev, azim=azim)  # after drawing: the label follows the view
+        assert_label_clear(ax3d, label, t, [(t, t + 0.6 * R[:, k]) for k in range(3)])
+
+
+def test_plot_frame_label_clears_the_extra_directions_too(ax3d):
+    along = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])  # two lines leaving the origin
+    plot.plot_frame(ax3d, np.eye(4), label="{W}", length=0.5, label_avoid=[[0.0, 0.0, -1.0]])
+    for direction in along:
+        plot.plot_path(ax3d, [np.zeros(3), direction])
+    (label,) = ax3d.texts
+    unit_cube(ax3d)
+    for elev, azim in VIEWS[:3]:
+        ax3d.view_init(elev=elev, azim=azim)
+        axes = [(np.zeros(3), 0.5 * np.eye(3)[k]) for k in range(3)]
+        assert_label_clear(ax3d, label, np.zeros(3), [*axes, (np.zeros(3), [0.0, 0.0, -1.0])])
+
+
+def test_plot_vector_label_sits_beyond_the_tip(ax3d, ax2d):
+    origin, v = np.array([0.2, 0.1, -0.3]), np.array([-0.6, 0.5, 0.4])
+    plot.plot_vector(ax3d, v, origin=origin, label="v")
+    unit_cube(ax3d)
+    for elev, azim in VIEWS:
+        ax3d.view_init(elev=elev, azim=azim)
+        assert_label_clear(ax3d, ax3d.texts[0], origin + v, [(origin, origin + v)])
+    for v2 in ([1.0, 0.3], [-1.0, 0.3], [-0.2, -1.0], [0.0, 1.0]):
+        label_count = len(ax2d.texts)
+        plot.plot_vector(ax2d, v2, label="a long label")
+        ax2d.set_xlim(-1.5, 1.5), ax2d.set_ylim(-1.5, 1.5)
+        assert_label_clear(ax2d, ax2d.texts[label_count], v2, [(np.zeros(2), v2)])
+
+
+def test_plot_pose_2d_label_clears_its_axes_and_the_extra_directions(ax2d):
+    ax2d.set_xlim(-2, 4), ax2d.set_ylim(-2, 3)
+    for k, theta in enumerate(np.radians([0.0, 30.0, 135.0, -100.0])):
+        origin = np.array([k * 0.5, 0.0])
+        arrow = np.array([-1.0, -0.6])  # an arrow that arrives at the pose from below left
+        plot.plot_pose_2d(ax2d, *origin, theta, label="robot", length=0.8, label_avoid=[arrow])
+        R = np.array([[np.cos(theta), -np.sin(theta)], [np.sin(theta), np.cos(theta)]])
+        segments = [(origin, origin + 0.8 * R[:, 0]), (origin, origin + 0.8 * R[:, 1])]
+        assert_label_clear(ax2d, ax2d.texts[k], origin, [*segments, (origin, origin + arrow)])
+
+
+def test_plot_label_refuses_bad_directions(ax3d, ax2d):
+    with pytest.raises(ValueError, match=r"avoid: expected shape \(\.\.\., 3\)"):
+        plot.plot_label(ax3d, np.zeros(3), "p", avoid=[1.0, 0.0])
+    with pytest.raises(ValueError, match="label_avoid: expected shape"):
+        plot.plot_pose_2d(ax2d, 0.0, 0.0, 0.0, label="r", label_avoid=[[1.0, 0.0, 0.0]])
+    with pytest.raises(ValueError, match="pad: expected a finite number > 0"):
+        plot.plot_label(ax2d, np.zeros(2), "p", pad=0)
 
 
 def test_plot_frame_refuses_bad_poses(ax3d):
