@@ -199,7 +199,10 @@ def plot_label(ax, position, text, avoid=(), pad=4.0, **text_kwargs):
     from the point, right and left, up and down. A quadrant that no line enters is at least 45°
     from each, so it is the one chosen when there is one, and then no line crosses the label:
     with up to three lines there always is. In 3D the quadrant is chosen each time the figure is
-    drawn, in the view as drawn (``view_init`` after drawing, an interactive rotation).
+    drawn, in the view as drawn (``view_init`` after drawing, an interactive rotation), and of the
+    quadrants that no line enters the first that keeps the label ``pad`` inside the screen
+    extent of the axes' box is taken (a point at the box's right edge gets its label on the
+    left).
 
     Parameters
     ----------
@@ -246,7 +249,7 @@ def plot_label(ax, position, text, avoid=(), pad=4.0, **text_kwargs):
     )
 
 
-def plot_point(ax, p, label=None, color="black", **marker_kwargs):
+def plot_point(ax, p, label=None, color="black", label_avoid=(), **marker_kwargs):
     """Draw one point (or several) as a dot, with an optional label beside it.
 
     Parameters
@@ -256,9 +259,12 @@ def plot_point(ax, p, label=None, color="black", **marker_kwargs):
     p : array_like, shape (3,) or (n, 3) in 3D; (2,) or (n, 2) in 2D
         The point's coordinates in the plot's frame.
     label : str, optional
-        Text written beside the (first) point.
+        Text written beside the (first) point, by :func:`plot_label`: right of it and up, or in
+        another quadrant where ``label_avoid`` is given.
     color : color, optional
-        Colour of the dot.
+        Colour of the dot and of its label.
+    label_avoid : array_like, shape (k, 3) or (k, 2), optional
+        Directions of the lines that leave the (first) point, which the label keeps clear of.
     **marker_kwargs
         Passed to ``ax.plot`` (e.g. ``marker``, ``markersize``).
 
@@ -272,7 +278,7 @@ def plot_point(ax, p, label=None, color="black", **marker_kwargs):
     marker_kwargs.setdefault("marker", "o")
     (line,) = ax.plot(*points.T, linestyle="none", color=color, **marker_kwargs)
     if label is not None:
-        ax.text(*points[0], f"  {label}", color=color)
+        plot_label(ax, points[0], label, avoid=label_avoid, color=color)
     return line
 
 

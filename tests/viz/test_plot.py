@@ -216,6 +216,21 @@ def test_plot_frame_label_clears_the_extra_directions_too(ax3d):
         assert_label_clear(ax3d, label, np.zeros(3), [*axes, (np.zeros(3), [0.0, 0.0, -1.0])])
 
 
+def test_a_3d_label_at_the_edge_of_the_box_stays_inside_it(ax3d):
+    unit_cube(ax3d)
+    corners = np.array(np.meshgrid([-1, 1], [-1, 1], [-1, 1])).reshape(3, -1).T
+    labels = [plot.plot_label(ax3d, corner, "a long label") for corner in corners]
+    for elev, azim in VIEWS:
+        ax3d.view_init(elev=elev, azim=azim)
+        ax3d.figure.canvas.draw()
+        screen = screen_points(ax3d, corners)
+        pad = ax3d.figure.canvas.get_renderer().points_to_pixels(4.0)  # plot_label's pad
+        low, high = screen.min(axis=0) + 0.999 * pad, screen.max(axis=0) - 0.999 * pad
+        for k in (np.argmax(screen[:, 0]), np.argmin(screen[:, 0])):  # the left and right ends
+            box = labels[k].get_window_extent()
+            assert (low[0] <= box.x0) and (box.x1 <= high[0])
+
+
 def test_plot_vector_label_sits_beyond_the_tip(ax3d, ax2d):
     origin, v = np.array([0.2, 0.1, -0.3]), np.array([-0.6, 0.5, 0.4])
     plot.plot_vector(ax3d, v, origin=origin, label="v")
@@ -239,6 +254,17 @@ def test_plot_pose_2d_label_clears_its_axes_and_the_extra_directions(ax2d):
         R = np.array([[np.cos(theta), -np.sin(theta)], [np.sin(theta), np.cos(theta)]])
         segments = [(origin, origin + 0.8 * R[:, 0]), (origin, origin + 0.8 * R[:, 1])]
         assert_label_clear(ax2d, ax2d.texts[k], origin, [*segments, (origin, origin + arrow)])
+
+
+def test_plot_point_label_is_beside_the_dot_and_clear_of_the_given_lines(ax2d):
+    ax2d.set_xlim(-2, 2), ax2d.set_ylim(-2, 2)
+    point = np.array([np.cos(0.5), np.sin(0.5)])  # on the unit circle: tangents and a diameter
+    tangent = np.array([-point[1], point[0]])
+    lines = [tangent, -tangent, -2 * point]
+    plot.plot_point(ax2d, point, label="θ = 420°", color="purple", label_avoid=lines)
+    (label,) = ax2d.texts
+    assert to_rgb(label.get_color()) == to_rgb("purple")
+    assert_label_clear(ax2d, label, point, [(point, point + d) for d in lines])
 
 
 def test_plot_label_refuses_bad_directions(ax3d, ax2d):
