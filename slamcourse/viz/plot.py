@@ -260,7 +260,8 @@ def plot_point(ax, p, label=None, color="black", label_avoid=(), **marker_kwargs
         The point's coordinates in the plot's frame.
     label : str, optional
         Text written beside the (first) point, by :func:`plot_label`: right of it and up, or in
-        another quadrant where ``label_avoid`` is given.
+        another quadrant where ``label_avoid`` is given (or, in 3D, where that one would leave
+        the box).
     color : color, optional
         Colour of the dot and of its label.
     label_avoid : array_like, shape (k, 3) or (k, 2), optional
