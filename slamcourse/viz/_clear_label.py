@@ -116,6 +116,8 @@ class ClearLabel3D(Text3D):
         offset = renderer.points_to_pixels(self._pad) * np.array([sx, sy])
         anchor = self.axes.transData.inverted().transform(origin + offset)
         align = alignment(sx, sy)
+        # matplotlib's own Text3D.draw places its text the same way: the public setters would
+        # mark the label stale, and an interactive canvas would draw the figure again
         return cbook._setattr_cm(
             self,
             _x=anchor[0],
