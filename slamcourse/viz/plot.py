@@ -441,10 +441,8 @@ def plot_pose_2d(ax, x, y, theta, label=None, length=1.0, label_avoid=(), **line
         )[0]
         for k in range(2)
     ]
-    lines.append(plot_point(ax, origin))
-    if label is not None:
-        avoid = np.concatenate([length * R.T, _directions(label_avoid, "label_avoid", 2)])
-        plot_label(ax, origin, label, avoid=avoid)
+    avoid = np.concatenate([length * R.T, _directions(label_avoid, "label_avoid", 2)])
+    lines.append(plot_point(ax, origin, label=label, label_avoid=avoid))
     return lines
 
 
