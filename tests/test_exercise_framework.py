@@ -476,13 +476,22 @@ def test_up_to_sign_accepts_minus_the_answer_and_mistakes_of_either_sign():
         dg.diagnose(-q, q, [], "for q")
 
 
-def test_parts_of_takes_a_tuple_apart_or_says_the_checks_diagnosis():
+def test_parts_of_takes_a_tuple_apart_or_says_what_came_instead():
+    """The check's expectation, then what came: the type, the length, or the odd part."""
     assert fw.parts_of(["a", "d"], 2, "two letters", "tip", each=str) == ("a", "d")
     assert fw.parts_of((1, None), 2, "a pair", "tip") == (1, None)
-    for wrong in ("ad", ("a",), ("a", "b", "c"), ("a", 4), {"a": 1, "b": 2}):
+    came = {
+        "ad": "str",
+        ("a",): "a tuple of length 1",
+        ("a", "b", "c"): "a tuple of length 3",
+        ("a", 4): "a tuple whose item 2 is int",
+        frozenset("ab"): "frozenset",
+    }
+    for wrong, what in came.items():
         with pytest.raises(fw.NotYetRight) as raised:
-            fw.parts_of(wrong, 2, "two letters", "tip", each=str)
-        assert (raised.value.diagnosis, raised.value.hint) == ("two letters", "tip")
+            fw.parts_of(wrong, 2, "expected two letters", "tip", each=str)
+        assert raised.value.diagnosis == f"expected two letters, got {what}"
+        assert raised.value.hint == "tip"
 
 
 def test_case_first_puts_the_case_in_front_of_a_mistakes_diagnosis_in_every_language():

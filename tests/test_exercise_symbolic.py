@@ -4,7 +4,7 @@ import pytest
 import sympy as sp
 
 from slamcourse.exercises import _framework as fw
-from slamcourse.exercises._symbolic import TYPED_RESULT, derived_from, sympy_answer
+from slamcourse.exercises._symbolic import TYPED_RESULT, derived_from, read_by_sympy, sympy_answer
 
 YAW, PITCH = sp.symbols("yaw pitch", real=True)
 
@@ -20,6 +20,19 @@ def test_a_typed_result_is_not_yet_right_with_a_hint(typed):
     assert wrong.value.mistake == TYPED_RESULT
     assert "gram contains none of pitch, yaw" in wrong.value.diagnosis
     assert wrong.value.hint.startswith("gram = R.T * R, and hand it over unsimplified")
+
+
+def test_what_sympy_cannot_read_is_refused_with_its_type():
+    assert read_by_sympy(sp.Matrix, [[1, 2]], "expected a Matrix", "tip") == sp.Matrix([[1, 2]])
+    with pytest.raises(fw.NotYetRight) as wrong:
+        read_by_sympy(
+            sp.Matrix, {"a": 1}, "for R, expected a sympy Matrix", "return sp.Matrix(...)"
+        )
+    assert wrong.value.diagnosis == "for R, expected a sympy Matrix, got dict"
+    assert wrong.value.hint == "return sp.Matrix(...)"
+    with pytest.raises(fw.NotYetRight) as wrong:
+        sympy_answer(object(), [YAW], "your R")
+    assert wrong.value.diagnosis == "your R should be a sympy expression, got object"
 
 
 def test_a_simplified_derivation_counts_as_typed():

@@ -120,7 +120,11 @@ def test_02_1_det_of_the_wrong_thing():
 
 
 def test_02_1_shape_and_missing_parts():
-    assert_wrong("02.1", lambda y, p, r: Rz(y), "return three things")
+    assert_wrong(
+        "02.1",
+        lambda y, p, r: Rz(y),
+        "expected three things (R, gram, det), got MutableDenseMatrix",
+    )
     assert_wrong(
         "02.1",
         euler_with(lambda y, p, r: (Rz(y) * Ry(p) * Rx(r))[:2, :], det=lambda R: R[0, 0]),
@@ -310,7 +314,7 @@ def test_02_4_wrong_mount(R, t, fragment, name):
 
 
 def test_02_4_format():
-    assert_wrong("02.4", np.zeros((3, 3)), "hand over two things: (T_RC, points_W)")
+    assert_wrong("02.4", np.zeros((3, 3)), "expected two things (T_RC, points_W), got ndarray")
     assert line("02.4", (left_mount(), ...)).startswith("Exercise 02.4: not attempted yet")
 
 

@@ -248,21 +248,42 @@ def require_attempt(answer, *, parts: bool = False) -> None:
         raise NotAttempted
 
 
+def expected_got(expected: str, got: str) -> Text:
+    """The diagnosis of a value of the wrong kind: ``"{expected}, got {got}"``."""
+    return say("{expected}, got {got}", expected=expected, got=got)
+
+
+def _what_came(value, count: int, each: type | tuple[type, ...]) -> str:
+    """What a value that :func:`parts_of` refuses is: its type, its length, or its odd part."""
+    if not isinstance(value, tuple | list):
+        return type(value).__name__
+    if len(value) != count:
+        return say("a {type} of length {n}", type=type(value).__name__, n=len(value))
+    odd = next(i for i, part in enumerate(value) if not isinstance(part, each))
+    return say(
+        "a {type} whose item {i} is {item}",
+        type=type(value).__name__,
+        i=odd + 1,
+        item=type(value[odd]).__name__,
+    )
+
+
 def parts_of(
-    value, count: int, diagnosis: str, tip: str, *, each: type | tuple[type, ...] = object
+    value, count: int, expected: str, tip: str, *, each: type | tuple[type, ...] = object
 ) -> tuple:
     """The ``count`` parts of an answer (or a result) handed over as a tuple or list.
 
     Anything else, another number of parts, or a part that is no instance of ``each`` (``str``
-    for letters) is :class:`NotYetRight` with ``diagnosis`` and ``tip`` (what the check says
-    of it, made before it is known to be needed).
+    for letters) is :class:`NotYetRight` with ``tip``; its diagnosis is ``expected`` (what the
+    check asked for, ``"expected a pair (axis, angle)"``) followed by what came instead: the
+    type, the length of a tuple or list of another length, or the first part of another type.
     """
     if not (
         isinstance(value, tuple | list)
         and len(value) == count
         and all(isinstance(part, each) for part in value)
     ):
-        raise NotYetRight(diagnosis, tip)
+        raise NotYetRight(expected_got(expected, _what_came(value, count, each)), tip)
     return tuple(value)
 
 

@@ -4,24 +4,24 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from ._framework import NotYetRight, require_attempt
+from ._framework import NotYetRight, expected_got, require_attempt
 from ._language import say
 
 #: The name under which a result typed in (or simplified away) is reported.
 TYPED_RESULT = "typed result"
 
 
-def read_by_sympy(convert: Callable, value, diagnosis: str, tip: str):
+def read_by_sympy(convert: Callable, value, expected: str, tip: str):
     """``convert(value)``: the student's value read by sympy (``sp.Matrix``, ``sp.sympify``).
 
     Where sympy cannot read it (a ``TypeError`` or a ``ValueError``, of which sympy's
-    ``SympifyError`` is one), :class:`NotYetRight` with ``diagnosis`` and ``tip`` (what the check
-    says of it, made before it is known to be needed).
+    ``SympifyError`` is one), :class:`NotYetRight` with ``tip``; its diagnosis is ``expected``
+    (what the check asked for, ``"expected a sympy Matrix"``) and the type that came instead.
     """
     try:
         return convert(value)
     except (TypeError, ValueError):
-        raise NotYetRight(diagnosis, tip) from None
+        raise NotYetRight(expected_got(expected, type(value).__name__), tip) from None
 
 
 def _as_matrix(value):
@@ -60,7 +60,7 @@ def sympy_answer(value, symbols, what: str):
     expr = read_by_sympy(
         _as_matrix,
         value,
-        say("{what} should be a sympy expression, got {got}", what=what, got=type(value).__name__),
+        say("{what} should be a sympy expression", what=what),
         say("build it from sympy symbols, e.g. with sp.Matrix([...])"),
     )
     by_name = {s.name: s for s in symbols}

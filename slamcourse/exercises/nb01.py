@@ -147,7 +147,7 @@ def _determinant_entries(result, where: str):
     got = read_by_sympy(
         sp.Matrix,
         result,
-        say("{where}, expected a sympy Matrix, got {got}", where=where, got=type(result).__name__),
+        say("{where}, expected a sympy Matrix", where=where),
         say("return sp.Matrix([x, y, z])"),
     )
     if len(got) != 3:

@@ -84,7 +84,7 @@ def _three_parts(result, symbols):
     parts = parts_of(
         result,
         3,
-        say("return three things: (R, gram, det)"),
+        say("expected three things (R, gram, det)"),
         say("a tuple of the matrix, R^T R and det R"),
     )
     names = ", ".join(s.name for s in symbols)
@@ -461,7 +461,7 @@ def check_camera_points_in_world(answer):
     mount, points_W = parts_of(
         answer,
         2,
-        say("hand over two things: (T_RC, points_W)"),
+        say("expected two things (T_RC, points_W)"),
         say('check("02.4", (T_RC, points_W))'),
     )
     require_attempt(answer, parts=True)

@@ -183,11 +183,7 @@ def _angle_parts(f, R, symbols, where):
     cos_theta, sin_theta_n = parts_of(
         result,
         2,
-        say(
-            "{where}, expected a pair (cos_theta, sin_theta_n), got {got}",
-            where=where,
-            got=type(result).__name__,
-        ),
+        say("{where}, expected a pair (cos_theta, sin_theta_n)", where=where),
         say("return cos_theta, sin_theta_n"),
     )
     cos_part = sympy_answer(cos_theta, symbols, say("cos_theta {where}", where=where))
@@ -312,9 +308,7 @@ def _split_axis_angle(result, where):
     axis, angle = parts_of(
         result,
         2,
-        say(
-            "{where}: expected a pair (axis, angle), got {result}", where=where, result=fmt(result)
-        ),
+        say("{where}: expected a pair (axis, angle)", where=where),
         say("return axis, angle"),
     )
     if np.iscomplexobj(np.asarray(axis)) or np.iscomplexobj(np.asarray(angle)):
@@ -480,7 +474,7 @@ def _check_prediction(answer):
     letters = parts_of(
         answer,
         2,
-        say("expected two letters, e.g. ('a', 'd'), got {answer}", answer=fmt(answer)),
+        say("expected two letters, e.g. ('a', 'd')"),
         say("prediction = ('x', 'y') with x, y among a, b, c, d"),
         each=str,
     )

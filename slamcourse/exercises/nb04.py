@@ -393,7 +393,7 @@ def _check_twins(answer):
     triple_up, triple_down = parts_of(
         answer,
         2,
-        say("expected the pair (triple_up, triple_down), got {got}", got=fmt(answer)),
+        say("expected the pair (triple_up, triple_down)"),
         say("check('04.2', (triple_up, triple_down))"),
     )
     _check_twin(triple_up, GIVEN_UP, +1)
@@ -478,11 +478,7 @@ def _as_combination(value, lock):
     expr = read_by_sympy(
         sp.sympify,
         value,
-        say(
-            "at b = {lock}: expected a sympy expression in a and c, got {got}",
-            lock=lock,
-            got=type(value).__name__,
-        ),
+        say("at b = {lock}: expected a sympy expression in a and c", lock=lock),
         say("e.g. up = a - 2*c"),
     )
     if not isinstance(expr, sp.Expr) or isinstance(expr, sp.MatrixBase):
@@ -571,7 +567,7 @@ def _check_locked_combinations(answer):
     R_xyz, up, down = parts_of(
         answer,
         3,
-        say("expected the triple (R_xyz, up, down), got {got}", got=fmt(answer)),
+        say("expected the triple (R_xyz, up, down)"),
         say("check('04.4', (R_xyz, up, down))"),
     )
     _check_sequence_matrix(R_xyz)

@@ -161,11 +161,7 @@ def _pair(value, name: str):
     pair = parts_of(
         value,
         2,
-        say(
-            "{name} should return two matrices (q_plus, q_oplus), got {got}",
-            name=name,
-            got=type(value).__name__,
-        ),
+        say("{name} should return two matrices (q_plus, q_oplus)", name=name),
         say("return the pair of matrices, q^+ first"),
     )
     return tuple(as_result_array(m, (4, 4), f"{name}[{i}]") for i, m in enumerate(pair))

@@ -100,7 +100,7 @@ def _check_views(answer):
     predictions = parts_of(
         answer,
         len(VIEW_STATEMENTS),
-        say("expected four booleans, e.g. (True, True, False, True), got {got}", got=fmt(answer)),
+        say("expected four booleans, e.g. (True, True, False, True)"),
         say("changes_A = (True, False, ...), one per statement"),
         each=(bool, np.bool_),
     )
