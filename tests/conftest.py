@@ -10,6 +10,7 @@ suite fast. ``print_blob`` prints the reproduction blob of any failure. Set
 
 import os
 import sys
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -45,6 +46,18 @@ def a_fresh_kernels_state(monkeypatch):
     yield
     _as_a_fresh_kernel()
     np.set_printoptions(**printing)
+
+
+@pytest.fixture
+def rng(request):
+    """A random generator seeded from the test's own id (its module, name and parameters).
+
+    A test's random samples depend on nothing else: not on which tests ran before it in the
+    same module or worker, so ``pytest -k``, ``--lf`` and another worker give a failing test
+    the very sample it failed on. (A module-wide generator gives each test whatever state the
+    tests before it left.)
+    """
+    return np.random.default_rng(zlib.crc32(request.node.nodeid.encode()))
 
 
 # --- the tests that do not depend on numpy's SIMD level ------------------------------------

@@ -10,7 +10,6 @@ import pytest
 from slamcourse import _blocks
 from slamcourse._blocks import BLOCK_ROWS, blockwise, reciprocal, selection, where
 
-RNG = np.random.default_rng(7)
 SPECIAL = np.array([0.0, -0.0, np.inf, -np.inf, np.nan, 5e-324, -1.5, 1e308])
 
 
@@ -22,14 +21,14 @@ def _same_bits(a, b):
 
 @pytest.mark.parametrize("n", [1, 7, BLOCK_ROWS - 1, BLOCK_ROWS, 3 * BLOCK_ROWS])
 @pytest.mark.parametrize("kind", ["mixed", "nowhere", "everywhere"])
-def test_where_selects_the_bits_numpy_where_selects(n, kind):
+def test_where_selects_the_bits_numpy_where_selects(n, kind, rng):
     condition = {
-        "mixed": RNG.random(n) < 0.5,
+        "mixed": rng.random(n) < 0.5,
         "nowhere": np.zeros(n, bool),
         "everywhere": np.ones(n, bool),
     }[kind]
-    a = np.concatenate([SPECIAL, RNG.normal(size=n)])[:n]
-    b = np.concatenate([SPECIAL[::-1], RNG.normal(size=n)])[:n]
+    a = np.concatenate([SPECIAL, rng.normal(size=n)])[:n]
+    b = np.concatenate([SPECIAL[::-1], rng.normal(size=n)])[:n]
     select = selection(condition)  # one selection, used on several pairs as the kernels do
     for x, y in [(a, b), (a, 2.0), (-0.0, b), (np.float64(3.0), b)]:
         _same_bits(where(condition, x, y), np.where(condition, x, y))
@@ -56,9 +55,9 @@ def _kernel(v, s):
 
 
 @pytest.mark.parametrize("block_rows", [1, 3, 8192])
-def test_blockwise_one_row_and_blocks_agree(block_rows, monkeypatch):
+def test_blockwise_one_row_and_blocks_agree(block_rows, monkeypatch, rng):
     monkeypatch.setattr(_blocks, "BLOCK_ROWS", block_rows)
-    v, s = RNG.normal(size=(2, 5, 3)), RNG.normal(size=5)
+    v, s = rng.normal(size=(2, 5, 3)), rng.normal(size=5)
     M, total = blockwise(_kernel, [(v, 1), (s, 0)], [(2, 2), ()])
     assert M.shape == (2, 5, 2, 2) and total.shape == (2, 5)
     assert M.flags.c_contiguous
@@ -70,8 +69,8 @@ def test_blockwise_one_row_and_blocks_agree(block_rows, monkeypatch):
             _same_bits(total[i, j], one_total)
 
 
-def test_blockwise_keeps_a_batch_of_one_and_an_empty_batch():
-    v = RNG.normal(size=(1, 3))
+def test_blockwise_keeps_a_batch_of_one_and_an_empty_batch(rng):
+    v = rng.normal(size=(1, 3))
     M, total = blockwise(_kernel, [(v, 1), (np.array([2.0]), 0)], [(2, 2), ()])
     assert M.shape == (1, 2, 2) and total.shape == (1,)
     M, total = blockwise(_kernel, [(np.zeros((0, 3)), 1), (np.zeros(0), 0)], [(2, 2), ()])
@@ -87,10 +86,10 @@ def _kernel_with_a_constant(v):
 @pytest.mark.parametrize(
     "n", [_blocks.FEW_ROWS, _blocks.FEW_ROWS + 1, BLOCK_ROWS, 2 * BLOCK_ROWS + 3]
 )
-def test_both_ways_of_storing_give_the_rows_bits(n):
+def test_both_ways_of_storing_give_the_rows_bits(n, rng):
     """Up to FEW_ROWS rows the entries go straight into their columns, beyond through the
     scratch array (and over several blocks, the last one short): the same bits either way."""
-    v = RNG.normal(size=(n, 3))
+    v = rng.normal(size=(n, 3))
     u, d = blockwise(_kernel_with_a_constant, [(v, 1)], [(3,), ()])
     assert u.shape == (n, 3) and d.shape == (n,) and u.flags.c_contiguous
     _same_bits(u[:, 0], v[:, 0] * v[:, 1])

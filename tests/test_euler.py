@@ -16,12 +16,11 @@ from slamcourse.euler import (
 )
 from slamcourse.rotation import rotx, roty, rotz
 
-RNG = np.random.default_rng(11)
 PI = np.pi
 
 
-def _angles(n):
-    return RNG.uniform(-PI, PI, n), RNG.uniform(-PI / 2, PI / 2, n), RNG.uniform(-PI, PI, n)
+def _angles(rng, n):
+    return rng.uniform(-PI, PI, n), rng.uniform(-PI / 2, PI / 2, n), rng.uniform(-PI, PI, n)
 
 
 def _quiet(R, **kwargs):
@@ -36,14 +35,14 @@ def _quiet(R, **kwargs):
 # ---------------------------------------------------------------------------------------------
 
 
-def test_is_rz_ry_rx():
-    yaw, pitch, roll = _angles(20)
+def test_is_rz_ry_rx(rng):
+    yaw, pitch, roll = _angles(rng, 20)
     expected = rotz(yaw) @ roty(pitch) @ rotx(roll)
     assert_allclose(euler_zyx_to_matrix(yaw, pitch, roll), expected, rtol=0, atol=1e-15)
 
 
-def test_matches_scipy_intrinsic_zyx():
-    yaw, pitch, roll = _angles(20)
+def test_matches_scipy_intrinsic_zyx(rng):
+    yaw, pitch, roll = _angles(rng, 20)
     expected = Rotation.from_euler("ZYX", np.stack([yaw, pitch, roll], axis=-1)).as_matrix()
     assert_allclose(euler_zyx_to_matrix(yaw, pitch, roll), expected, rtol=0, atol=1e-15)
 
@@ -86,8 +85,8 @@ def test_euler_to_matrix_refuses_bad_angles():
 # ---------------------------------------------------------------------------------------------
 
 
-def test_round_trip_and_ranges():
-    yaw, pitch, roll = _angles(200)
+def test_round_trip_and_ranges(rng):
+    yaw, pitch, roll = _angles(rng, 200)
     got = matrix_to_euler_zyx(euler_zyx_to_matrix(yaw, pitch, roll))
     assert_allclose(np.stack(got), np.stack([yaw, pitch, roll]), rtol=0, atol=1e-14)
     y, p, r = got
@@ -123,9 +122,9 @@ def test_minus_pi_is_reported_as_plus_pi():
 
 @pytest.mark.parametrize("delta", [1e-8, 1e-12])
 @pytest.mark.parametrize("sign", [1.0, -1.0])
-def test_near_the_lock_pitch_is_exact_and_the_angles_rebuild_r(delta, sign):
+def test_near_the_lock_pitch_is_exact_and_the_angles_rebuild_r(delta, sign, rng):
     pitch = sign * (PI / 2 - delta)
-    yaw, roll = RNG.uniform(-PI, PI, (2, 20))
+    yaw, roll = rng.uniform(-PI, PI, (2, 20))
     R = euler_zyx_to_matrix(yaw, pitch, roll)
     with warnings.catch_warnings():
         warnings.simplefilter("error", GimbalLockWarning)  # not at the lock: no warning
@@ -155,9 +154,9 @@ def test_at_the_lock_roll_is_zero_and_yaw_carries_the_combination(pitch, combine
     assert np.abs(euler_zyx_to_matrix(y, p, r) - R).max() <= 2e-15
 
 
-def test_one_warning_per_call_counting_the_locked_matrices():
+def test_one_warning_per_call_counting_the_locked_matrices(rng):
     pitch = np.array([0.1, PI / 2, -0.4, -PI / 2, PI / 2 - 1e-6])
-    R = euler_zyx_to_matrix(RNG.uniform(-PI, PI, 5), pitch, RNG.uniform(-PI, PI, 5))
+    R = euler_zyx_to_matrix(rng.uniform(-PI, PI, 5), pitch, rng.uniform(-PI, PI, 5))
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         y, p, r = matrix_to_euler_zyx(R)
@@ -194,21 +193,8 @@ def test_lock_tolerance_keyword():
 # ---------------------------------------------------------------------------------------------
 
 
-def test_matrix_to_euler_refuses_bad_matrices():
-    with pytest.raises(ValueError, match=r"R: expected shape \(\.\.\., 3, 3\), got \(3, 4\)"):
-        matrix_to_euler_zyx(np.zeros((3, 4)))
-    with pytest.raises(ValueError, match="R: expected finite values"):
-        matrix_to_euler_zyx(np.full((3, 3), np.nan))
-    with pytest.raises(ValueError, match=r"\|\|R\^T R - I\|\|_F = 0.21 > tol = 1e-06"):
-        matrix_to_euler_zyx(np.diag([1.0, 1.1, 1.0]))
-    with pytest.raises(ValueError, match="a reflection"):
-        matrix_to_euler_zyx(np.diag([-1.0, 1.0, 1.0]))
-    M = rotz(0.2) @ np.diag([1.0, 1.0 + 1e-5, 1.0])
-    assert_allclose(matrix_to_euler_zyx(M, tol=1e-4)[0], 0.2, atol=1e-5)
-
-
-def test_matrix_to_euler_shapes():
-    R = euler_zyx_to_matrix(*(a.reshape(2, 3) for a in _angles(6)))
+def test_matrix_to_euler_shapes(rng):
+    R = euler_zyx_to_matrix(*(a.reshape(2, 3) for a in _angles(rng, 6)))
     y, p, r = matrix_to_euler_zyx(R)
     assert y.shape == p.shape == r.shape == (2, 3)
     y, p, r = matrix_to_euler_zyx(R[0, 0])
@@ -216,8 +202,8 @@ def test_matrix_to_euler_shapes():
     assert matrix_to_euler_zyx(np.zeros((0, 3, 3)))[0].shape == (0,)
 
 
-def test_inputs_are_not_modified():
-    yaw, pitch, roll = _angles(5)
+def test_inputs_are_not_modified(rng):
+    yaw, pitch, roll = _angles(rng, 5)
     angles = np.stack([yaw, pitch, roll])
     R = euler_zyx_to_matrix(yaw, pitch, roll)
     R0, angles0 = R.copy(), angles.copy()
@@ -227,9 +213,9 @@ def test_inputs_are_not_modified():
     assert_array_equal(angles, angles0)
 
 
-def test_return_lock_gives_the_flag_instead_of_the_warning():
+def test_return_lock_gives_the_flag_instead_of_the_warning(rng):
     pitch = np.array([0.1, PI / 2, -0.4, -PI / 2, PI / 2 - 1e-6])
-    R = euler_zyx_to_matrix(RNG.uniform(-PI, PI, 5), pitch, RNG.uniform(-PI, PI, 5))
+    R = euler_zyx_to_matrix(rng.uniform(-PI, PI, 5), pitch, rng.uniform(-PI, PI, 5))
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # no GimbalLockWarning with return_lock
         y, p, r, locked = matrix_to_euler_zyx(R, return_lock=True)

@@ -20,7 +20,6 @@ from slamcourse.rotation import (
     rotz,
 )
 
-RNG = np.random.default_rng(20240602)
 RANDOM_R = Rotation.random(6, random_state=1).as_matrix()
 REFLECTION = np.diag([1.0, 1.0, -1.0])
 
@@ -50,8 +49,8 @@ def test_quarter_turns_follow_the_right_hand_rule(rot, axis, moved, onto):
 
 
 @pytest.mark.parametrize(("rot", "name"), [(rotx, "x"), (roty, "y"), (rotz, "z")])
-def test_elementary_rotations_match_scipy(rot, name):
-    a = RNG.uniform(-7.0, 7.0, 20)
+def test_elementary_rotations_match_scipy(rot, name, rng):
+    a = rng.uniform(-7.0, 7.0, 20)
     assert_allclose(rot(a), Rotation.from_euler(name, a[:, None]).as_matrix(), rtol=0, atol=1e-15)
 
 
@@ -60,8 +59,8 @@ def test_rotz_hand_checked_entries():
     assert_array_equal(rotz(0.3), [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
-def test_elementary_rotations_batch_over_any_shape():
-    a = RNG.uniform(-3, 3, (2, 4))
+def test_elementary_rotations_batch_over_any_shape(rng):
+    a = rng.uniform(-3, 3, (2, 4))
     R = rotx(a)
     assert R.shape == (2, 4, 3, 3)
     assert_array_equal(R[1, 2], rotx(a[1, 2]))
@@ -160,7 +159,7 @@ def _reported_residual(message):
     [
         1.01 * np.eye(3),
         np.array([[1.0, 0.2, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]),
-        RANDOM_R[2] + 1e-3 * RNG.normal(size=(3, 3)),
+        RANDOM_R[2] + 1e-3 * np.random.default_rng(3).normal(size=(3, 3)),
     ],
 )
 def test_check_rotation_matrix_reports_the_residual(M):
@@ -194,6 +193,40 @@ def test_check_rotation_matrix_tolerance():
     assert_array_equal(check_rotation_matrix(M, tol=1e-4), M)
 
 
+#: Every conversion that takes a rotation matrix: each validates it with check_rotation_matrix.
+MATRIX_CONVERSIONS = (
+    sc.matrix_to_rotvec,
+    sc.matrix_to_axis_angle,
+    sc.matrix_to_quat,
+    sc.matrix_to_euler_zyx,
+)
+
+
+@pytest.mark.parametrize("convert", MATRIX_CONVERSIONS, ids=lambda f: f.__name__)
+@pytest.mark.parametrize(
+    ("M", "says"),
+    [
+        (np.zeros((3, 4)), r"^R: expected shape \(\.\.\., 3, 3\), got \(3, 4\)$"),
+        (np.full((3, 3), np.inf), r"^R: expected finite values, got 9 non-finite"),
+        (np.diag([1.0, 1.1, 1.0]), r"^R: .*\|\|R\^T R - I\|\|_F = 0\.21 > tol = 1e-06"),
+        (np.diag([-1.0, 1.0, 1.0]), r"^R: .*det R = -1: a reflection"),
+    ],
+    ids=["shape", "not finite", "not orthogonal", "reflection"],
+)
+def test_every_matrix_conversion_refuses_a_bad_matrix_by_name(convert, M, says):
+    with pytest.raises(ValueError, match=says):
+        convert(M)
+
+
+@pytest.mark.parametrize("convert", MATRIX_CONVERSIONS, ids=lambda f: f.__name__)
+def test_every_matrix_conversion_takes_a_tolerance(convert):
+    """``tol=`` admits a matrix 1e-5 off; the result is then only as good as the matrix."""
+    M = rotz(0.3) @ np.diag([1.0, 1.0, 1.0 + 1e-5])
+    with pytest.raises(ValueError, match="> tol = 1e-06"):
+        convert(M)
+    assert_allclose(np.hstack(convert(M, tol=1e-4)), np.hstack(convert(rotz(0.3))), atol=1e-5)
+
+
 def test_as_rotation_matrix_names_its_argument():
     with pytest.raises(ValueError, match=r"^T\[\.\.\., :3, :3\]: expected a rotation matrix"):
         as_rotation_matrix(2.0 * np.eye(3), name="T[..., :3, :3]")
@@ -218,8 +251,8 @@ def test_project_to_rotation_returns_a_rotation_unchanged():
     assert_allclose(project_to_rotation(RANDOM_R), RANDOM_R, rtol=0, atol=1e-15)
 
 
-def test_project_to_rotation_is_the_polar_factor():
-    M = RANDOM_R + 1e-2 * RNG.normal(size=RANDOM_R.shape)
+def test_project_to_rotation_is_the_polar_factor(rng):
+    M = RANDOM_R + 1e-2 * rng.normal(size=RANDOM_R.shape)
     P = project_to_rotation(M)
     assert_array_equal(is_rotation_matrix(P, tol=1e-14), True)
     for m, p in zip(M, P, strict=True):
@@ -227,10 +260,10 @@ def test_project_to_rotation_is_the_polar_factor():
         assert_allclose(p, U, rtol=0, atol=1e-14)
 
 
-def test_project_to_rotation_is_nearest_in_frobenius_norm():
-    M = RNG.normal(size=(3, 3))
+def test_project_to_rotation_is_nearest_in_frobenius_norm(rng):
+    M = rng.normal(size=(3, 3))
     P = project_to_rotation(M)
-    nearby = Rotation.from_rotvec(1e-3 * RNG.normal(size=(200, 3))).as_matrix() @ P
+    nearby = Rotation.from_rotvec(1e-3 * rng.normal(size=(200, 3))).as_matrix() @ P
     assert np.all(np.linalg.norm(nearby - M, axis=(1, 2)) >= np.linalg.norm(P - M))
 
 
@@ -241,8 +274,8 @@ def test_project_to_rotation_turns_reflections_into_rotations():
     assert_allclose(np.abs(np.diag(P[0])), 1.0, atol=1e-15)
 
 
-def test_project_to_rotation_polishes_orthogonality():
-    M = RANDOM_R @ (np.eye(3) + 1e-6 * RNG.normal(size=(3, 3)))
+def test_project_to_rotation_polishes_orthogonality(rng):
+    M = RANDOM_R @ (np.eye(3) + 1e-6 * rng.normal(size=(3, 3)))
     P = project_to_rotation(M)
     gram = np.einsum("nij,nkj->nik", P, P) - np.eye(3)
     assert np.abs(gram).max() <= 1e-15

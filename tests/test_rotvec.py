@@ -16,12 +16,11 @@ from slamcourse.rotvec import (
 )
 from slamcourse.skew import hat
 
-RNG = np.random.default_rng(7)
 PI = np.pi
 
 
-def _random_axes(n):
-    a = RNG.normal(size=(n, 3))
+def _random_axes(rng, n):
+    a = rng.normal(size=(n, 3))
     return a / np.linalg.norm(a, axis=1, keepdims=True)
 
 
@@ -51,8 +50,8 @@ def test_zero_vector_gives_the_identity_exactly():
     assert_array_equal(rotvec_to_matrix(np.zeros((2, 3))), np.broadcast_to(np.eye(3), (2, 3, 3)))
 
 
-def test_matches_the_slide_formula_and_scipy():
-    v = _random_axes(50) * RNG.uniform(0.0, 10.0, (50, 1))  # angles also beyond pi and 2 pi
+def test_matches_the_slide_formula_and_scipy(rng):
+    v = _random_axes(rng, 50) * rng.uniform(0.0, 10.0, (50, 1))  # angles also beyond pi and 2 pi
     R = rotvec_to_matrix(v)
     assert_allclose(R, Rotation.from_rotvec(v).as_matrix(), rtol=0, atol=2e-15)
     for r, vi in zip(R[:5], v[:5], strict=True):
@@ -79,8 +78,8 @@ def test_the_taylor_branch_joins_the_closed_form_smoothly():
     assert_allclose(R, rotz(theta), rtol=0, atol=2e-16)
 
 
-def test_batches_and_single_items():
-    v = RNG.normal(size=(2, 4, 3))
+def test_batches_and_single_items(rng):
+    v = rng.normal(size=(2, 4, 3))
     R = rotvec_to_matrix(v)
     assert R.shape == (2, 4, 3, 3)
     assert_array_equal(R[1, 3], rotvec_to_matrix(v[1, 3]))
@@ -109,13 +108,13 @@ def test_axis_is_normalised():
     assert_allclose(axis_angle_to_matrix([3e200, 0.0, 0.0], 0.4), rotx(0.4), atol=ULP1)
 
 
-def test_negative_angle_turns_the_other_way():
-    n = _random_axes(1)[0]
+def test_negative_angle_turns_the_other_way(rng):
+    n = _random_axes(rng, 1)[0]
     assert_allclose(axis_angle_to_matrix(n, -1.2), axis_angle_to_matrix(-n, 1.2), atol=1e-16)
 
 
-def test_axis_angle_agrees_with_rotvec_and_scipy():
-    n, theta = _random_axes(20), RNG.uniform(-7.0, 7.0, 20)
+def test_axis_angle_agrees_with_rotvec_and_scipy(rng):
+    n, theta = _random_axes(rng, 20), rng.uniform(-7.0, 7.0, 20)
     R = axis_angle_to_matrix(n, theta)
     assert_allclose(R, rotvec_to_matrix(theta[:, None] * n), rtol=0, atol=2e-15)
     assert_allclose(R, Rotation.from_rotvec(theta[:, None] * n).as_matrix(), rtol=0, atol=2e-15)
@@ -134,15 +133,15 @@ def test_zero_axis_with_a_non_zero_angle_is_refused():
         axis_angle_to_matrix(axes, np.array([[0.0], [0.5]]))  # broadcast to (2, 2)
 
 
-def test_axis_and_angle_broadcast():
-    axes = _random_axes(4).reshape(4, 1, 3)
+def test_axis_and_angle_broadcast(rng):
+    axes = _random_axes(rng, 4).reshape(4, 1, 3)
     angles = np.linspace(-1.0, 1.0, 5)
     R = axis_angle_to_matrix(axes, angles)
     assert R.shape == (4, 5, 3, 3)
     assert_array_equal(R[2, 3], axis_angle_to_matrix(axes[2, 0], angles[3]))
     assert axis_angle_to_matrix([1.0, 0.0, 0.0], angles).shape == (5, 3, 3)
     with pytest.raises(ValueError):
-        axis_angle_to_matrix(_random_axes(4), np.ones(3))
+        axis_angle_to_matrix(_random_axes(rng, 4), np.ones(3))
 
 
 def test_axis_angle_refuses_bad_input():
@@ -157,8 +156,8 @@ def test_axis_angle_refuses_bad_input():
 # ---------------------------------------------------------------------------------------------
 
 
-def test_round_trip_and_scipy_agreement():
-    v = _random_axes(50) * RNG.uniform(0.0, PI, (50, 1))
+def test_round_trip_and_scipy_agreement(rng):
+    v = _random_axes(rng, 50) * rng.uniform(0.0, PI, (50, 1))
     R = rotvec_to_matrix(v)
     assert_allclose(matrix_to_rotvec(R), v, rtol=0, atol=1e-15)
     assert_allclose(matrix_to_rotvec(R), Rotation.from_matrix(R).as_rotvec(), rtol=0, atol=2e-15)
@@ -223,8 +222,8 @@ def test_angle_in_zero_to_pi_and_unit_axes():
     assert_allclose(axis * angle[:, None], matrix_to_rotvec(R), rtol=0, atol=0)
 
 
-def test_inverse_batches_and_single_items():
-    R = rotvec_to_matrix(RNG.normal(size=(3, 2, 3)))
+def test_inverse_batches_and_single_items(rng):
+    R = rotvec_to_matrix(rng.normal(size=(3, 2, 3)))
     assert matrix_to_rotvec(R).shape == (3, 2, 3)
     axis, angle = matrix_to_axis_angle(R)
     assert axis.shape == (3, 2, 3) and angle.shape == (3, 2)
@@ -233,30 +232,8 @@ def test_inverse_batches_and_single_items():
     assert matrix_to_rotvec(np.zeros((0, 3, 3))).shape == (0, 3)
 
 
-@pytest.mark.parametrize("convert", [matrix_to_rotvec, matrix_to_axis_angle])
-def test_inverse_refuses_bad_matrices(convert):
-    with pytest.raises(ValueError, match=r"R: expected shape \(\.\.\., 3, 3\), got \(3, 4\)"):
-        convert(np.zeros((3, 4)))
-    with pytest.raises(ValueError, match="R: expected finite values"):
-        convert(np.full((3, 3), np.inf))
-    with pytest.raises(ValueError, match=r"\|\|R\^T R - I\|\|_F = 0\.0609 > tol = 1e-06"):
-        convert(np.diag([1.0, 1.0, 1.03]))
-    with pytest.raises(ValueError, match="a reflection"):
-        convert(-np.eye(3))
-
-
-def test_inverse_tolerance_keyword():
-    M = rotz(0.3) @ np.diag([1.0, 1.0, 1.0 + 1e-5])
-    with pytest.raises(ValueError, match="tol = 1e-06"):
-        matrix_to_rotvec(M)
-    # accepted with a looser tol; the result is then only as good as the matrix (1e-5 off)
-    assert_allclose(matrix_to_rotvec(M, tol=1e-4), [0.0, 0.0, 0.3], atol=1e-5)
-    axis, angle = matrix_to_axis_angle(M, tol=1e-4)
-    assert_allclose(angle, 0.3, atol=1e-5)
-
-
-def test_inputs_are_not_modified():
-    v = RNG.normal(size=(4, 3))
+def test_inputs_are_not_modified(rng):
+    v = rng.normal(size=(4, 3))
     R = rotvec_to_matrix(v)
     v0, R0 = v.copy(), R.copy()
     rotvec_to_matrix(v)

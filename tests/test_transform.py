@@ -14,9 +14,8 @@ from slamcourse.transform import (
     transform_points,
 )
 
-RNG = np.random.default_rng(5)
 R5 = Rotation.random(5, random_state=6).as_matrix()
-T5 = RNG.normal(size=(5, 3))
+T5 = np.random.default_rng(5).normal(size=(5, 3))
 
 
 def _transforms():
@@ -131,17 +130,17 @@ def test_inverse_tolerance_keyword():
 # ---------------------------------------------------------------------------------------------
 
 
-def test_points_match_the_homogeneous_product():
+def test_points_match_the_homogeneous_product(rng):
     T = _transforms()
-    p = RNG.normal(size=(5, 3))
+    p = rng.normal(size=(5, 3))
     expected = np.einsum("nij,nj->ni", T, to_homogeneous(p))[:, :3]
     assert_allclose(transform_points(T, p), expected, rtol=0, atol=1e-15)
     assert_allclose(transform_points(T, p), np.einsum("nij,nj->ni", R5, p) + T5, atol=1e-15)
 
 
-def test_points_broadcast():
+def test_points_broadcast(rng):
     T = _transforms()
-    many = RNG.normal(size=(100, 3))
+    many = rng.normal(size=(100, 3))
     out = transform_points(T[0], many)  # one transform, many points
     assert out.shape == (100, 3)
     assert_allclose(out, many @ R5[0].T + T5[0], rtol=0, atol=1e-15)
@@ -152,10 +151,10 @@ def test_points_broadcast():
         transform_points(T, many)
 
 
-def test_composition_follows_the_frame_convention():
+def test_composition_follows_the_frame_convention(rng):
     # T_13 = T_12 T_23: mapping frame-3 points to frame 1 directly or through frame 2
     T_12, T_23 = _transforms()[:2]
-    p_3 = RNG.normal(size=(4, 3))
+    p_3 = rng.normal(size=(4, 3))
     assert_allclose(
         transform_points(T_12 @ T_23, p_3),
         transform_points(T_12, transform_points(T_23, p_3)),
@@ -181,8 +180,8 @@ def test_points_refuse_bad_input():
 # ---------------------------------------------------------------------------------------------
 
 
-def test_homogeneous_round_trip_and_scale_invariance():
-    p = RNG.normal(size=(6, 3))
+def test_homogeneous_round_trip_and_scale_invariance(rng):
+    p = rng.normal(size=(6, 3))
     ph = to_homogeneous(p)
     assert ph.shape == (6, 4)
     assert_array_equal(ph[:, 3], 1.0)
@@ -211,9 +210,9 @@ def test_homogeneous_refuse_bad_input():
         to_homogeneous([np.inf, 2.0, 3.0])
 
 
-def test_inputs_are_not_modified():
+def test_inputs_are_not_modified(rng):
     T = _transforms()
-    p = RNG.normal(size=(5, 3))
+    p = rng.normal(size=(5, 3))
     ph = to_homogeneous(p)
     copies = [a.copy() for a in (T, p, ph, R5, T5)]
     make_transform(R5, T5)
