@@ -70,25 +70,28 @@ def test_views_wrong_form_and_placeholders():
 
 
 def make_transforms(R, t, corner=1.0, t_as_row=False, transpose=False):
-    T = np.zeros((len(R), 4, 4))
-    T[:, :3, :3] = np.swapaxes(R, -1, -2) if transpose else R
+    """06.3 built from blocks, as a student may; each keyword makes one classic mistake."""
+    n = len(R)
+    rotation = np.swapaxes(R, -1, -2) if transpose else R
+    column, row = t[:, :, None], np.zeros((n, 1, 3))
     if t_as_row:
-        T[:, 3, :3] = t
-    else:
-        T[:, :3, 3] = t
-    T[:, 3, 3] = corner
-    return T
+        column, row = np.zeros((n, 3, 1)), t[:, None, :]
+    top = np.concatenate([rotation, column], axis=2)
+    bottom = np.concatenate([row, np.full((n, 1, 1), corner)], axis=2)
+    return np.concatenate([top, bottom], axis=1)
 
 
-def test_transforms_right_also_by_concatenation():
+def test_transforms_right_also_by_slices():
     assert_correct("06.3", make_transforms)
 
-    def stacked(R, t):
-        top = np.concatenate([R, t[:, :, None]], axis=2)
-        bottom = np.broadcast_to([0.0, 0.0, 0.0, 1.0], (len(R), 1, 4))
-        return np.concatenate([top, bottom], axis=1)
+    def sliced(R, t):
+        T = np.zeros((len(R), 4, 4))
+        T[:, :3, :3] = R
+        T[:, :3, 3] = t
+        T[:, 3, 3] = 1.0
+        return T
 
-    assert_correct("06.3", stacked)
+    assert_correct("06.3", sliced)
 
 
 @pytest.mark.parametrize(

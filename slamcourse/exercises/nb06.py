@@ -394,15 +394,14 @@ TWO_ROBOTS = (
 
 
 def _unit_formula(q):
-    """The unit-quaternion matrix formula applied to ``q`` as it is (right only if |q| = 1)."""
-    w, x, y, z = q
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
+    """What the unit-quaternion matrix formula gives for ``q`` as it is (right only if |q| = 1).
+
+    Its entries (``1 - 2 (y^2 + z^2)``, ``2 (x y - w z)``, ...) are 1 or 0 plus a quadratic in
+    q, so for ``q = s u`` with ``u`` a unit quaternion they are ``s^2 R(u) + (1 - s^2) I``: a
+    rotation scaled by ``|q|^2``, plus a multiple of the identity.
+    """
+    norm_squared = np.dot(q, q)
+    return norm_squared * sc.quat_to_matrix(q) + (1.0 - norm_squared) * np.eye(3)
 
 
 def _two_robot_cases():
