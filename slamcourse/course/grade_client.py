@@ -14,6 +14,7 @@ import json
 import os
 import re
 import subprocess
+import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -82,12 +83,19 @@ class Outcome:
     cell_seconds: dict[int, float] = field(default_factory=dict)
 
 
-def _sandboxed_manager(sandbox: Sandbox, space: Workspace):
-    """A kernel manager that starts the kernel inside ``sandbox`` and talks to it over Unix
-    sockets in ``space.channel`` (Jupyter's ``ipc`` transport: the sandbox has no network)."""
+def _kernel_manager(space: Workspace, sandbox: Sandbox | None):
+    """A kernel manager that talks to the notebook's process over Unix sockets in
+    ``space.channel`` (Jupyter's ``ipc`` transport) and, with ``sandbox``, starts it there.
+
+    Unix sockets need no network, which the sandbox has not, and no TCP port. jupyter_client
+    picks a kernel's TCP ports by binding and releasing them, so processes that start kernels at
+    the same moment (the grader's jobs, a JupyterLab or a test run beside it) can be handed the
+    same port; the kernel then never answers its client and the notebook would be graded
+    "Kernel didn't respond". The socket files live in the workspace, one per kernel.
+    """
     from jupyter_client.manager import AsyncKernelManager
 
-    class SandboxedKernelManager(AsyncKernelManager):
+    class ChannelKernelManager(AsyncKernelManager):
         def __init__(self, **kwargs):
             super().__init__(**kwargs)
             self.transport = "ipc"
@@ -96,14 +104,15 @@ def _sandboxed_manager(sandbox: Sandbox, space: Workspace):
 
         def write_connection_file(self, **kwargs):
             super().write_connection_file(**kwargs)
-            if os.geteuid() == 0:  # the kernel runs as the sandbox's uid and must read it
+            if sandbox is not None and os.geteuid() == 0:  # the sandbox's uid must read it
                 uid = sandbox_uid()
                 os.chown(self.connection_file, uid, uid)
 
         def format_kernel_cmd(self, extra_arguments=None):
-            return sandboxed(super().format_kernel_cmd(extra_arguments), sandbox, space)
+            command = super().format_kernel_cmd(extra_arguments)
+            return command if sandbox is None else sandboxed(command, sandbox, space)
 
-    return SandboxedKernelManager
+    return ChannelKernelManager
 
 
 def _client_class():
@@ -196,7 +205,10 @@ def run_notebook(
     options = {}
     if sandbox is not None:
         hand_over(space)
-        options["kernel_manager_class"] = _sandboxed_manager(sandbox, space)
+    # Unix sockets where the sandbox's are proved: Linux. (Windows has none for ZeroMQ; macOS
+    # limits a socket's path to 104 bytes and puts temporary folders deep: TCP there.)
+    if sandbox is not None or sys.platform == "linux":
+        options["kernel_manager_class"] = _kernel_manager(space, sandbox)
     client = _client_class()(
         run.notebook,
         run.grader_cells,

@@ -237,6 +237,27 @@ def test_patching_the_checks_is_tampering_from_then_on(graded):
     assert "__code__" not in detail  # the function is reported, not also its parts
 
 
+def test_on_linux_the_notebooks_process_is_reached_over_unix_sockets(tmp_path):
+    """Without the sandbox too: no TCP port that a kernel started beside it could also be
+    handed (the notebook reads its own connection and raises it, the one output kept)."""
+    from slamcourse.course.grade_cells import grading_run
+    from slamcourse.course.grade_client import run_notebook
+    from slamcourse.course.grade_folder import make_workspace
+    from slamcourse.course.grade_plan import grading_plan
+
+    notebook = tmp_path / "class" / "01_points_vectors_frames.ipynb"
+    notebook.parent.mkdir()
+    cell = "import json, ipykernel\nraise OSError(json.loads(ipykernel.get_connection_info()))"
+    nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(cell)]), notebook)
+    nb = nbformat.read(notebook, as_version=4)
+    space = make_workspace(_dir(tmp_path / "space"), notebook)
+    run = grading_run(nb, grading_plan(load_course(), [cell], ()), space.lib)
+    outcome = run_notebook(run, Job(str(notebook), "s", notebook.name, 60), space)
+    assert outcome.stop is None, outcome
+    (said,) = [e for e in outcome.errors.values() if e.startswith("OSError")]
+    assert "'transport': 'ipc'" in said and str(space.channel / "kernel") in said, said
+
+
 def test_timeout_dead_process_unreadable_and_another_course(graded):
     assert set(_statuses(graded, "eve", "01_loop.ipynb").values()) == {"timeout"}
     assert f"within {TIMEOUT} s" in graded["by"]["eve", "01_loop.ipynb", "01.1"]["detail"]
