@@ -7,7 +7,7 @@ import slamcourse.exercises as exercises
 from slamcourse.exercises import _diagnosis as dg
 from slamcourse.exercises import _framework as fw
 from slamcourse.exercises import _shortcuts as fw_shortcuts
-from slamcourse.exercises import check
+from slamcourse.exercises import check, load_all
 from slamcourse.exercises._language import english_of, speaking
 
 
@@ -141,6 +141,10 @@ def predict_example():
     def check_two(answer):
         if fw.is_placeholder(answer):
             raise fw.NotAttempted
+        if answer == "two":
+            raise ValueError("the check cannot use words")
+        if not isinstance(answer, int):
+            raise fw.WrongForm(f"expected a whole number, got {type(answer).__name__}")
         if answer != 2:
             raise fw.NotYetRight(f"you predicted {answer}", "count again")
 
@@ -164,6 +168,35 @@ def test_the_explanation_is_shown_only_once_an_answer_is_given(predict_example):
     assert right_one.plain() == "Exercise 99.2: correct - n = 2\nBecause 1 + 1 = 2."
     assert str(right_one) == "Exercise 99.2: correct - n = 2"  # the one line a grader reads
     assert "Because 1 + 1 = 2." in wrong._repr_html_()
+
+
+def test_no_explanation_before_the_answer_has_the_tasks_form(predict_example):
+    """A slip of form (another type, a choice not offered) or an answer the check cannot use
+    predicts nothing yet: the student mends it before the explanation shows."""
+    for slip in (2.5, "two"):
+        feedback = fw.run_check("99.2", slip)
+        assert feedback.status == "wrong" and feedback.reveal is None, feedback
+        assert "1 + 1" not in feedback.plain() and "1 + 1" not in feedback._repr_html_()
+    assert fw.run_check("99.2", 3).reveal == "Because 1 + 1 = 2."
+
+
+@pytest.mark.parametrize(
+    ("exercise_id", "slip", "prediction"),
+    [
+        ("02.2", [True, False], [True] * 6),
+        ("03.4", ("z", "a"), ("c", "c")),
+        ("04.3", 4, "a"),
+        ("05.6", "xyz", "a"),
+        ("06.2", (True, True, False), (True, True, True, True)),
+    ],
+)
+def test_the_courses_predictions_hide_their_explanation_from_a_slip_of_form(
+    exercise_id, slip, prediction
+):
+    load_all()
+    slipped, predicted = fw.run_check(exercise_id, slip), fw.run_check(exercise_id, prediction)
+    assert slipped.status == predicted.status == "wrong", (slipped, predicted)
+    assert slipped.reveal is None and predicted.reveal is not None, slipped
 
 
 def test_check_prints_the_explanation_below_the_line(predict_example, capsys):

@@ -102,8 +102,8 @@ def test_an_explanation_shows_in_the_solution_but_never_in_the_student_notebook(
 # A throwaway answer (0, zeros, the identity, (0, 0, 0), a function returning one of those or its
 # input) is told what is wrong, never the solution's value nor its code. The feedback checked is
 # the line (with its tip, not in exam mode a superset of what exam mode shows); a predict
-# exercise's reveal= explanation is shown below it by design, once an answer is given, and is
-# off in exam mode.
+# exercise's reveal= explanation is shown below it by design, once an answer in the task's form
+# is given, and is off in exam mode.
 
 THROWAWAY_VALUES = (
     0,

@@ -42,8 +42,9 @@ sides), and the groups of equivalent shortcuts in ``_shortcuts.py`` (``INVERSES`
 Two options of :func:`exercise` keep an exercise honest:
 
 - ``reveal``: the explanation of the answer (what a predict exercise shows afterwards). It is
-  part of the feedback only once the student handed over an answer, so a notebook run top to
-  bottom untouched shows no answer;
+  part of the feedback only once the student handed over an answer in the task's form (not the
+  placeholder, not a :class:`WrongForm`, not one the check could not use), so a notebook run
+  top to bottom untouched shows no answer, and a slip of form can be mended before it shows;
 - ``forbidden``: the library functions the student's code re-derives (dotted names). While
   :func:`call` runs the student's function, they raise, and the feedback says to write the
   formula (see ``_shortcuts.py``).
@@ -87,6 +88,12 @@ class NotYetRight(Exception):  # it is an outcome, not an error
         self.diagnosis = diagnosis
         self.hint = hint
         self.mistake = mistake
+
+
+class WrongForm(NotYetRight):
+    """The answer is not in the form the task asks for (another type or number of parts, a
+    choice that is not offered): nothing is predicted yet, so the exercise's ``reveal`` text
+    stays hidden until the answer is put in the task's form."""
 
 
 class NotAttempted(Exception):
@@ -274,7 +281,7 @@ def parts_of(
     """The ``count`` parts of an answer (or a result) handed over as a tuple or list.
 
     Anything else, another number of parts, or a part that is no instance of ``each`` (``str``
-    for letters) is :class:`NotYetRight` with ``tip``; its diagnosis is ``expected`` (what the
+    for letters) is :class:`WrongForm` with ``tip``; its diagnosis is ``expected`` (what the
     check asked for, ``"expected a pair (axis, angle)"``) followed by what came instead: the
     type, the length of a tuple or list of another length, or the first part of another type.
     """
@@ -283,7 +290,7 @@ def parts_of(
         and len(value) == count
         and all(isinstance(part, each) for part in value)
     ):
-        raise NotYetRight(expected_got(expected, _what_came(value, count, each)), tip)
+        raise WrongForm(expected_got(expected, _what_came(value, count, each)), tip)
     return tuple(value)
 
 
@@ -667,7 +674,7 @@ def run_check(exercise_id: str, answer) -> Feedback:
             exercise_id,
             "wrong",
             wrong.mistake,
-            reveal,
+            None if isinstance(wrong, WrongForm) else reveal,
         )
     except Exception as exc:  # the check must never raise at the student
         return Feedback(
@@ -681,7 +688,6 @@ def run_check(exercise_id: str, answer) -> Feedback:
             ),
             exercise_id,
             "wrong",
-            reveal=reveal,
         )
     finally:
         _RUNNING.reset(token)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from ._framework import NotYetRight, expected_got, require_attempt
+from ._framework import NotYetRight, WrongForm, expected_got, require_attempt
 from ._language import say
 
 #: The name under which a result typed in (or simplified away) is reported.
@@ -15,13 +15,14 @@ def read_by_sympy(convert: Callable, value, expected: str, tip: str):
     """``convert(value)``: the student's value read by sympy (``sp.Matrix``, ``sp.sympify``).
 
     Where sympy cannot read it (a ``TypeError`` or a ``ValueError``, of which sympy's
-    ``SympifyError`` is one), :class:`NotYetRight` with ``tip``; its diagnosis is ``expected``
-    (what the check asked for, ``"expected a sympy Matrix"``) and the type that came instead.
+    ``SympifyError`` is one), :class:`~._framework.WrongForm` with ``tip``; its diagnosis is
+    ``expected`` (what the check asked for, ``"expected a sympy Matrix"``) and the type that
+    came instead.
     """
     try:
         return convert(value)
     except (TypeError, ValueError):
-        raise NotYetRight(expected_got(expected, type(value).__name__), tip) from None
+        raise WrongForm(expected_got(expected, type(value).__name__), tip) from None
 
 
 def _as_matrix(value):

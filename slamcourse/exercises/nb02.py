@@ -21,7 +21,7 @@ from ..rotation import rotx, roty, rotz
 from ..rotvec import rotvec_to_matrix
 from ..transform import make_transform, transform_inverse, transform_points
 from ._diagnosis import Mistake, as_result_array, diagnose
-from ._framework import NotYetRight, call, exercise, fmt, parts_of, require_attempt
+from ._framework import NotYetRight, WrongForm, call, exercise, fmt, parts_of, require_attempt
 from ._language import say
 from ._shortcuts import INVERSES
 from ._symbolic import derived_from, sympy_answer, vanishes
@@ -255,7 +255,7 @@ def check_which_are_rotations(answer):
     if isinstance(answer, np.ndarray):
         answer = answer.tolist()
     if not isinstance(answer, list | tuple) or len(answer) != len(CANDIDATES):
-        raise NotYetRight(
+        raise WrongForm(
             say(
                 "accepted should be a list of {count} True/False values, one "
                 "per matrix A to F, got {answer}",
@@ -268,7 +268,7 @@ def check_which_are_rotations(answer):
     for guess, (name, _, truth, _) in zip(answer, CANDIDATES, strict=True):
         require_attempt(guess)
         if not isinstance(guess, bool | np.bool_):
-            raise NotYetRight(
+            raise WrongForm(
                 say(
                     "the prediction for {name} should be True or False, got {guess}",
                     name=name,

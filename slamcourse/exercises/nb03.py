@@ -26,6 +26,7 @@ import slamcourse as sc
 from ._diagnosis import Mistake, as_result_array, close, diagnose
 from ._framework import (
     NotYetRight,
+    WrongForm,
     call,
     exercise,
     fmt,
@@ -486,7 +487,7 @@ def _check_prediction(answer):
             continue
         if letter in diagnoses:
             raise NotYetRight(diagnoses[letter])
-        raise NotYetRight(
+        raise WrongForm(
             say("{given!r} is not one of the choices a, b, c, d", given=given),
             say("answer with one letter per question"),
         )

@@ -22,7 +22,7 @@ import sympy as sp
 import slamcourse as sc
 
 from ._diagnosis import as_result_array, close
-from ._framework import NotYetRight, call, exercise, fmt, parts_of, require_attempt
+from ._framework import NotYetRight, WrongForm, call, exercise, fmt, parts_of, require_attempt
 from ._language import say
 from ._symbolic import read_by_sympy
 
@@ -452,7 +452,7 @@ def _roll_diagnosis(letter: str):
 def _check_roll_prediction(answer):
     require_attempt(answer, parts=True)
     if not isinstance(answer, str):
-        raise NotYetRight(
+        raise WrongForm(
             say("expected one letter, got {got}", got=fmt(answer)), say('prediction = "x"')
         )
     letter = answer.strip().lower()
@@ -460,7 +460,7 @@ def _check_roll_prediction(answer):
         return
     if (diagnosis := _roll_diagnosis(letter)) is not None:
         raise NotYetRight(diagnosis)
-    raise NotYetRight(
+    raise WrongForm(
         say("{answer} is not one of the choices a, b, c, d", answer=repr(answer)),
         say("answer with one letter"),
     )

@@ -14,7 +14,7 @@ import numpy as np
 import slamcourse as sc
 
 from ._diagnosis import Mistake, as_result_array, diagnose
-from ._framework import NotYetRight, call, exercise, fmt, parts_of, require_attempt
+from ._framework import NotYetRight, WrongForm, call, exercise, fmt, parts_of, require_attempt
 from ._language import say
 
 # --- wrong products, as a student would write them ------------------------------------------
@@ -710,7 +710,7 @@ def _letters(answer) -> set[str]:
         isinstance(x, str) for x in answer
     ):
         return {x.strip().lower() for x in answer}
-    raise NotYetRight(
+    raise WrongForm(
         say("expected letters, got {got}", got=fmt(answer)), say('e.g. harmless = "ae"')
     )
 
@@ -738,7 +738,7 @@ def _check_storage_order(answer):
     require_attempt(answer)
     chosen, right = _letters(answer), harmless_choices()
     if unknown := chosen - set(STORAGE_CHOICES):
-        raise NotYetRight(
+        raise WrongForm(
             say("{letters} is not one of the choices a to e", letters=", ".join(sorted(unknown))),
             say("answer with letters a to e"),
         )
