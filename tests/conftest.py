@@ -8,8 +8,11 @@ suite fast. ``print_blob`` prints the reproduction blob of any failure. Set
 ``HYPOTHESIS_PROFILE=default`` to explore with fresh random examples instead.
 """
 
+import itertools
 import os
+import shutil
 import sys
+import tempfile
 import zlib
 from pathlib import Path
 
@@ -76,6 +79,32 @@ def pytest_collection_modifyitems(config, items):
         path = Path(item.path).resolve()
         if any(path == place or place in path.parents for place in ONCE):
             item.add_marker(pytest.mark.once)
+
+
+# --- the notebooks' kernels talk over Unix sockets -------------------------------------------
+# nbval starts each notebook's kernel with jupyter_client's defaults, TCP on ports that
+# jupyter_client picks by binding and releasing them. Two workers that start kernels at the
+# same moment can be handed the same port; ipykernel binds a given port once, so the second
+# kernel dies ("Kernel died before replying to kernel_info": a fresh-clone CI run lost
+# notebooks/solutions/00 so). Where ZeroMQ has Unix sockets (not on Windows) each kernel gets
+# socket files of its own instead, as the grader's do (slamcourse/course/grade_client.py).
+def pytest_configure(config):
+    if sys.platform == "win32":
+        return
+    import nbval.kernel
+    from jupyter_client.manager import KernelManager
+
+    sockets = Path(tempfile.mkdtemp(prefix="slamcourse-kernels-"))
+    config.add_cleanup(lambda: shutil.rmtree(sockets, ignore_errors=True))
+    numbers = itertools.count()
+
+    class SocketKernelManager(KernelManager):
+        def __init__(self, **kwargs):
+            super().__init__(**kwargs)
+            self.transport = "ipc"
+            self.ip = str(sockets / f"kernel{next(numbers)}")
+
+    nbval.kernel.KernelManager = SocketKernelManager
 
 
 # --- the tests of a Linux-only feature ---------------------------------------------------------
